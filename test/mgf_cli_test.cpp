@@ -44,6 +44,26 @@ TEST_F(Cli, RendersAnMgfSceneWithItsCameraOptions) {
   EXPECT_NE(r.output.find("16x16 px"), std::string::npos) << r.output;
 }
 
+std::string read_text(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+// The options reach the importer through `convert` too: the camera as given, and a sphere of
+// 2 divisions per quarter circle, 2*2 bands of 4*2 segments less one triangle per polar quad:
+// 16*2^2 - 8*2 = 48 triangles.
+TEST_F(Cli, ConvertPassesTheCameraAndDivisionsToTheImporter) {
+  std::string scene = write("ball.mgf", "v c =\n\tp 0 0 0\nsph c 1\n");
+  std::string out = (dir_ / "ball.pbrt").string();
+  Result r = run("convert " + scene + " -o " + out +
+                 " --mgf-divisions 2 --lookat 0 -3 2  0 0 0  0 0 1 --fov 30");
+  ASSERT_EQ(r.status, 0) << r.output;
+  std::string pbrt = read_text(out);
+  EXPECT_NE(pbrt.find("LookAt 0 -3 2  0 0 0  0 0 1"), std::string::npos) << pbrt;
+  EXPECT_NE(pbrt.find("\"float fov\" [ 30 ]"), std::string::npos) << pbrt;
+  EXPECT_NE(read_text(dir_ / "ball-0.ply").find("element face 48\n"), std::string::npos);
+}
+
 // CLI11 reports the count; it exits with its own status for argument mismatches (114), not 1.
 TEST_F(Cli, LookAtNeedsNineNumbers) {
   std::string scene = write("floor.mgf", kLitFloor);

@@ -65,10 +65,10 @@ TEST(MgfCamera, LookAtFramesAnOffCentreScene) {
   std::ofstream(path) << "m glow =\n\ted 10\n"
                          "v a =\n\tp 2 5 0\nv b =\n\tp 4 5 0\nv c =\n\tp 4 5 2\nv d =\n\tp 2 5 2\n"
                          "f a b c d\n";
-  MgfImportOptions saved = mgf_import_options();
-  mgf_import_options().view = MgfView{Point3(3, 0, 1), Point3(3, 5, 1), Vec3(0, 0, 1), 60};
-  Image image = test::render_file(path, 9, 9, 4);
-  mgf_import_options() = saved;
+  ImportOptions options;
+  options.look_at = ImportOptions::LookAt{Point3(3, 0, 1), Point3(3, 5, 1), Vec3(0, 0, 1)};
+  options.fov = 60;
+  Image image = test::render_file(path, 9, 9, 4, options);
   EXPECT_NEAR(image.at(4, 4, 0), 10 / kPi, 1e-4);
   EXPECT_NEAR(image.at(4, 4, 1), 10 / kPi, 1e-4);
   EXPECT_EQ(image.at(0, 0, 0), 0.0f);

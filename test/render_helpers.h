@@ -28,22 +28,25 @@ inline Image render_scene_text(const std::string& text, const std::string& name 
 }
 
 // The description of a scene file with its film resolution and samples per pixel replaced.
-inline SceneDescription read_file_at(const std::string& path, int width, int height, int spp) {
-  SceneDescription d = read_scene_file(path);
+inline SceneDescription read_file_at(const std::string& path, int width, int height, int spp,
+                                     const ImportOptions& options = {}) {
+  SceneDescription d = read_scene_file(path, options);
   d.film.params.set_int("xresolution", width);
   d.film.params.set_int("yresolution", height);
   d.sampler.params.set_int("pixelsamples", spp);
   return d;
 }
 
-inline Image render_file(const std::string& path, int width, int height, int spp) {
-  return render_description(read_file_at(path, width, height, spp));
+inline Image render_file(const std::string& path, int width, int height, int spp,
+                         const ImportOptions& options = {}) {
+  return render_description(read_file_at(path, width, height, spp, options));
 }
 
 // Writes the scene file `in` as pbrt-v4 (+ PLY) at `out`, as `entropic convert` does.
-inline void convert_scene(const std::string& in, const std::string& out) {
+inline void convert_scene(const std::string& in, const std::string& out,
+                          const ImportOptions& options = {}) {
   PbrtWriter writer(out);
-  parse_file(in, writer);
+  parse_file(in, writer, options);
 }
 
 // Same size, channels and every value bit for bit.

@@ -98,10 +98,11 @@ NamedTextures create_textures(const SceneDescription& d) {
 void add_shape(const SceneDescription& d, const ShapeEntity& s, MaterialTable& materials,
                std::vector<Primitive>& out, std::vector<std::shared_ptr<Light>>* lights) {
   ShapeContext ctx{s.object_to_world, s.reverse_orientation, d.search_directory, s.loc};
+  bool one_sided = shape_is_one_sided(s.params);
   auto geometries = shape_registry().create(s.name, s.params, ctx, s.loc);
   auto material = materials.resolve(s.material);
   for (auto& g : geometries) {
-    Primitive prim{g, material.get(), {}};
+    Primitive prim{g, material.get(), {}, one_sided};
     if (s.area_light >= 0 && lights) {
       const SceneEntity& al = d.area_lights.at(s.area_light);
       for (size_t i = 0; i < g->primitive_count(); ++i) {

@@ -10,7 +10,7 @@
 #include "builder/build.h"
 #include "parser/scene_builder.h"
 #include "builder/overrides.h"
-#include "cmd/mgf_render_options.h"
+#include "cmd/import_options.h"
 
 namespace entropic {
 
@@ -28,6 +28,7 @@ struct RenderArgs {
   std::optional<float> threshold, targetspp;
   std::vector<std::vector<std::string>> params;  // one "type name" value... per --param
   bool maps = false;
+  ImportOptions import;  // for MGF scenes
 };
 
 std::string si_rate(double per_second) {
@@ -54,7 +55,7 @@ int run_render(const RenderArgs& args) {
         tbb::global_control::max_allowed_parallelism, size_t(*args.nthreads));
   }
 
-  SceneDescription description = read_scene_file(args.scene);
+  SceneDescription description = read_scene_file(args.scene, args.import);
   SceneOverrides o;
   o.spp = args.spp;
   o.seed = args.seed;
@@ -144,7 +145,7 @@ CLI::App* add_render_command(CLI::App& app, std::function<int()>& run) {
                 "also write the film's sampling-density and criterion maps (\"bool writemaps\")");
   cmd->add_flag("--stats", args->stats, "print render statistics");
   cmd->add_flag("--quiet,-q", args->quiet, "no progress output");
-  add_mgf_render_options(cmd);
+  add_import_options(cmd, args->import);
   run = [args] { return run_render(*args); };
   return cmd;
 }

@@ -11,7 +11,7 @@ namespace {
 
 Parameter make_param(ParamType t, const std::string& name, std::vector<double> numbers, int line) {
   Parameter p{t, name, std::move(numbers), {}, {}, {}};
-  p.loc = FileLoc{std::make_shared<const std::string>("s.pbrt"), line, 5};
+  p.loc = FileLoc{source_file("s.pbrt"), line, 5};
   return p;
 }
 
@@ -63,7 +63,7 @@ TEST(ParamDict, TakeUndeclaredForwardsTheRest) {
   ParamDict d({make_param(ParamType::Float, "epsilon", {0.5}, 2),
                make_param(ParamType::Integer, "maxspp", {64}, 3),
                make_param(ParamType::Float, "delta", {0.9}, 4)},
-              FileLoc{std::make_shared<const std::string>("s.pbrt"), 1, 1});
+              FileLoc{source_file("s.pbrt"), 1, 1});
   EXPECT_THROW(d.take_undeclared(), std::logic_error);  // no schema bound
   info.params.push_back({"maxspp", "integer", "512", ""});
   d.bind_schema(&info);

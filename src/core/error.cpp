@@ -7,20 +7,37 @@
 
 namespace entropic {
 
+namespace {
+
+// "loc: kind: message" and the include chain below it.
+std::string diagnostic(const FileLoc& loc, const char* kind, const std::string& message) {
+  std::string text = fmt::format("{}: {}: {}", loc.to_string(), kind, message);
+  for (const SourceFile* f = loc.file.get(); f && f->included_from.file;
+       f = f->included_from.file.get())
+    text += "\n  included from " + f->included_from.to_string();
+  return text;
+}
+
+}  // namespace
+
 std::string FileLoc::to_string() const {
   if (!file) return "<command line>";
-  if (line <= 0) return *file;
-  if (column <= 0) return fmt::format("{}:{}", *file, line);
-  return fmt::format("{}:{}:{}", *file, line, column);
+  if (line <= 0) return file->path;
+  if (column <= 0) return fmt::format("{}:{}", file->path, line);
+  return fmt::format("{}:{}:{}", file->path, line, column);
+}
+
+std::shared_ptr<const SourceFile> source_file(std::string path, FileLoc included_from) {
+  return std::make_shared<const SourceFile>(SourceFile{std::move(path), std::move(included_from)});
 }
 
 SceneError::SceneError(const FileLoc& loc, const std::string& message)
-    : std::runtime_error(loc.to_string() + ": error: " + message), loc_(loc), message_(message) {}
+    : std::runtime_error(diagnostic(loc, "error", message)), loc_(loc), message_(message) {}
 
 void warning(const FileLoc& loc, const std::string& message) {
   static std::mutex mutex;
   static std::set<std::string> seen;
-  std::string text = loc.to_string() + ": warning: " + message;
+  std::string text = diagnostic(loc, "warning", message);
   std::lock_guard lock(mutex);
   if (seen.insert(text).second) fmt::print(stderr, "{}\n", text);
 }

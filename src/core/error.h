@@ -9,16 +9,29 @@
 
 namespace entropic {
 
-// A position in a scene file. The file name is shared among all tokens of that file.
+struct SourceFile;
+
+// A position in a scene file. The file is shared among all tokens of that file.
 struct FileLoc {
-  std::shared_ptr<const std::string> file;
+  std::shared_ptr<const SourceFile> file;  // null for the command line and defaults
   int line = 0;    // 1-based; 0 means "no position" (command line, defaults)
   int column = 0;  // 1-based
 
   std::string to_string() const;  // "file:line:col", "file:line", "file" or "<command line>"
 };
 
-// Anything wrong with the user's input. main() prints what() and exits with status 1.
+// A file being read and where it was named, so that messages can show how it was reached.
+struct SourceFile {
+  std::string path;
+  FileLoc included_from;  // the Include/Import or MGF `i`; no file for the main file
+};
+
+// Made once per file read (a file included twice gets two), then shared by its locations.
+std::shared_ptr<const SourceFile> source_file(std::string path, FileLoc included_from = {});
+
+// Anything wrong with the user's input. main() prints what() and exits with status 1: the
+// "file:line:col: error: message" line, then one "  included from file:line:col" line per
+// enclosing file, innermost first.
 class SceneError : public std::runtime_error {
  public:
   SceneError(const FileLoc& loc, const std::string& message);
@@ -35,7 +48,8 @@ template <typename... Args>
   throw SceneError(loc, fmt::format(f, std::forward<Args>(args)...));
 }
 
-// Prints "file:line:col: warning: message" on stderr (once per distinct message).
+// Prints "file:line:col: warning: message" and the include chain as SceneError does, on
+// stderr (once per distinct text).
 void warning(const FileLoc& loc, const std::string& message);
 
 template <typename... Args>

@@ -222,7 +222,7 @@ namespace {
 RGB read_spectrum_file(const Parameter& p, const std::string& file) {
   std::filesystem::path path(file);
   if (path.is_relative() && p.loc.file)
-    path = std::filesystem::path(*p.loc.file).parent_path() / path;
+    path = std::filesystem::path(p.loc.file->path).parent_path() / path;
   std::ifstream in(path);
   if (!in)
     throw_error(p.loc, "'{}' is neither a named spectrum ({}) nor a readable spectrum file", file,

@@ -11,13 +11,15 @@ std::vector<RegistryBase*>& registries() {
 }
 }  // namespace
 
-RegistryBase::RegistryBase(std::string kind) : kind_(std::move(kind)) {
+RegistryBase::RegistryBase(std::string kind, std::vector<ParamSpec> common_params)
+    : kind_(std::move(kind)), common_params_(std::move(common_params)) {
   registries().push_back(this);
 }
 
 const std::vector<RegistryBase*>& RegistryBase::all() { return registries(); }
 
 void RegistryBase::add_info(PluginInfo info) {
+  info.params.insert(info.params.end(), common_params_.begin(), common_params_.end());
   std::string name = info.name;
   infos_[name] = std::move(info);
 }

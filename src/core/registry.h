@@ -18,7 +18,9 @@ namespace entropic {
 // The kind-independent part of a registry: names, schemas and aliases, for listing.
 class RegistryBase {
  public:
-  explicit RegistryBase(std::string kind);
+  // `common_params` are declared for every plugin of the kind besides its own (the caller
+  // reads them; the plugin ignores them).
+  explicit RegistryBase(std::string kind, std::vector<ParamSpec> common_params = {});
   virtual ~RegistryBase() = default;
   const std::string& kind() const { return kind_; }
   const PluginInfo* info(const std::string& name) const;  // follows aliases; null if unknown
@@ -37,6 +39,7 @@ class RegistryBase {
 
  private:
   std::string kind_;
+  std::vector<ParamSpec> common_params_;
   std::map<std::string, PluginInfo> infos_;
   std::map<std::string, std::string> aliases_;
 };

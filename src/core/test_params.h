@@ -2,7 +2,6 @@
 // registries and check the locations in error messages. Test support only.
 #pragma once
 
-#include <memory>
 #include <string>
 #include <vector>
 
@@ -11,7 +10,7 @@
 namespace entropic {
 
 inline FileLoc test_file_loc(const std::string& file, int line, int column) {
-  return FileLoc{std::make_shared<const std::string>(file), line, column};
+  return FileLoc{source_file(file), line, column};
 }
 
 inline Parameter make_number_param(ParamType type, const std::string& name,

@@ -11,7 +11,7 @@
 namespace entropic {
 namespace {
 
-FileLoc loc(int line) { return FileLoc{std::make_shared<const std::string>("f.pbrt"), line, 3}; }
+FileLoc loc(int line) { return FileLoc{source_file("f.pbrt"), line, 3}; }
 
 Parameter float_param(const std::string& name, float v, int line = 1) {
   return Parameter{ParamType::Float, name, {double(v)}, {}, {}, loc(line)};

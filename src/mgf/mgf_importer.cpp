@@ -6,11 +6,6 @@
 
 namespace entropic {
 
-MgfImportOptions& mgf_import_options() {
-  static MgfImportOptions options;
-  return options;
-}
-
 MgfView default_mgf_view(const Bounds3& bounds, float fov) {
   MgfView view;
   view.fov = fov;
@@ -59,18 +54,24 @@ void emit_mgf_scene(const MgfScene& scene, ParserTarget& target) {
     params.push_back(Parameter{ParamType::Integer, "indices",
                                std::vector<double>(mesh.indices.begin(), mesh.indices.end()),
                                {}, {}, loc, false});
+    // `sides 1`: invisible from the back (entropic's "onesided" shape parameter).
+    if (m.sides == 1)
+      params.push_back(Parameter{ParamType::Bool, "onesided", {}, {}, {true}, loc, false});
     target.shape("trianglemesh", ParamDict(std::move(params), loc), loc);
     target.attribute_end(loc);
   }
 }
 
 void import_mgf(const std::string& path, ParserTarget& target, const FileLoc& loc,
-                const MgfImportOptions& options) {
-  MgfScene scene = read_mgf_file(path, loc, options.mgf);
+                const ImportOptions& options) {
+  MgfOptions mgf;
+  if (options.curve_divisions) mgf.divisions = *options.curve_divisions;
+  MgfScene scene = read_mgf_file(path, loc, mgf);
   if (loc.line == 0 && !loc.file) {  // the main file: it needs a camera and a world
-    FileLoc at{std::make_shared<const std::string>(path), 0, 0};
-    MgfView view = options.view.value_or(default_mgf_view(scene.bounds, options.fov.value_or(45)));
-    if (options.fov) view.fov = *options.fov;
+    FileLoc at{source_file(path), 0, 0};
+    float fov = options.fov.value_or(45);
+    MgfView view = default_mgf_view(scene.bounds, fov);
+    if (const auto& l = options.look_at) view = MgfView{l->eye, l->look, l->up, fov};
     emit_mgf_camera(view, target, at);
     target.world_begin(at);
   }
@@ -80,10 +81,7 @@ void import_mgf(const std::string& path, ParserTarget& target, const FileLoc& lo
 namespace {
 
 const bool kRegistered = [] {
-  register_scene_importer(".mgf", [](const std::string& path, ParserTarget& target,
-                                     const FileLoc& loc) {
-    import_mgf(path, target, loc, mgf_import_options());
-  });
+  register_scene_importer(".mgf", import_mgf);
   return true;
 }();
 

@@ -8,6 +8,7 @@
 #include "core/math.h"
 #include "mgf/mgf_reader.h"
 #include "parser/parser_target.h"
+#include "parser/scene_importer.h"
 
 namespace entropic {
 
@@ -19,24 +20,16 @@ struct MgfView {
   float fov = 45;
 };
 
-struct MgfImportOptions {
-  MgfOptions mgf;
-  std::optional<MgfView> view;  // the camera of an MGF main file (default: default_mgf_view)
-  std::optional<float> fov;     // replaces the view's field of view
-};
-
-// The options the registered importer uses (command-line flags change them).
-MgfImportOptions& mgf_import_options();
-
 // A view of the whole bounding box from the front right, above (MGF's +Z is up): the bounding
 // sphere fits the image's shorter side.
 MgfView default_mgf_view(const Bounds3& bounds, float fov = 45);
 
 // Reads `path` and calls `target` for it: per mesh, AttributeBegin, AreaLightSource (emitters),
 // Material, Shape "trianglemesh", AttributeEnd. As the main file (`loc` without a position) it
-// first sets the camera and calls WorldBegin.
+// first sets the camera (options.look_at, else default_mgf_view; options.fov) and calls
+// WorldBegin. options.curve_divisions replaces MgfOptions' default.
 void import_mgf(const std::string& path, ParserTarget& target, const FileLoc& loc,
-                const MgfImportOptions& options);
+                const ImportOptions& options);
 
 // The directives for an MGF scene already read.
 void emit_mgf_scene(const MgfScene& scene, ParserTarget& target);

@@ -40,9 +40,9 @@ struct Context {
   T* current = &scratch;
 };
 
-// One open MGF file: its lines and name.
+// One open MGF file: its lines, and its name with where it was included from.
 struct MgfFile {
-  std::shared_ptr<const std::string> name;
+  std::shared_ptr<const SourceFile> source;
   fs::path directory;
   std::vector<MgfLine> lines;
 };
@@ -72,7 +72,7 @@ class Reader {
   // Returns the index of the last line it consumed.
   size_t entity(const MgfFile& file, size_t index, size_t end);
 
-  FileLoc loc(const MgfFile& f, const MgfLine& l) const { return FileLoc{f.name, l.number, 0}; }
+  FileLoc loc(const MgfFile& f, const MgfLine& l) const { return FileLoc{f.source, l.number, 0}; }
   static void count(const MgfLine& l, size_t min, size_t max, const FileLoc& at);
   double real(const MgfLine& l, size_t i, const FileLoc& at) const {
     return parse_mgf_real(l.words[i], l.words[0].c_str(), at);
@@ -133,7 +133,7 @@ void Reader::run_file(const std::string& path, const FileLoc& requested_at) {
   if (!in) throw_error(requested_at, "cannot open MGF file '{}'", path);
   std::stringstream text;
   text << in.rdbuf();
-  MgfFile file{std::make_shared<const std::string>(path), fs::path(path).parent_path(),
+  MgfFile file{source_file(path, requested_at), fs::path(path).parent_path(),
                split_mgf_lines(text.str())};
   open_files_.push_back(canonical);
   run(file);
@@ -141,8 +141,7 @@ void Reader::run_file(const std::string& path, const FileLoc& requested_at) {
 }
 
 void Reader::run_text(const std::string& text, const std::string& filename) {
-  MgfFile file{std::make_shared<const std::string>(filename), fs::path(filename).parent_path(),
-               split_mgf_lines(text)};
+  MgfFile file{source_file(filename), fs::path(filename).parent_path(), split_mgf_lines(text)};
   run(file);
 }
 
@@ -150,7 +149,7 @@ void Reader::run(const MgfFile& file) {
   size_t depth = transforms_.size();
   run_lines(file, 0, file.lines.size());
   if (transforms_.size() != depth)
-    throw_error(FileLoc{file.name, file.lines.empty() ? 0 : file.lines.back().number, 0},
+    throw_error(FileLoc{file.source, file.lines.empty() ? 0 : file.lines.back().number, 0},
                 "'xf' not ended: the file ends with {} transform(s) open",
                 transforms_.size() - depth);
 }

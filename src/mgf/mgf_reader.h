@@ -32,7 +32,8 @@ struct MgfScene {
   size_t triangles() const;
 };
 
-// Errors are SceneErrors at `file:line`; `requested_at` is where the file was named.
+// Errors are SceneErrors at `file:line`; `requested_at` is where the file was named, which
+// the locations of this file and those it includes name as their include chain.
 MgfScene read_mgf_file(const std::string& path, const FileLoc& requested_at,
                        const MgfOptions& options = {});
 // Reads MGF text; includes resolve against the folder of `filename`.

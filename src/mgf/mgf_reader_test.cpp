@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "mgf/mgf_reader.h"
+#include "parser/scene_builder.h"
 
 namespace entropic {
 namespace {
@@ -145,7 +146,28 @@ TEST(MgfReader, ErrorsNameTheLine) {
     FAIL();
   } catch (const SceneError& e) {
     EXPECT_EQ(std::string(e.what()), kData + "cycle_b.mgf:1: error: include cycle: '" + kData +
-                                         "cycle_a.mgf' is already being read");
+                                         "cycle_a.mgf' is already being read\n"
+                                         "  included from " + kData + "cycle_a.mgf:1");
+  }
+}
+
+TEST(MgfReader, ErrorsInIncludedFilesNameTheIncludeLine) {
+  EXPECT_EQ(error_of("\n\ni undefined.mgf\n"),
+            kData + "undefined.mgf:3: error: undefined vertex 'b'\n  included from " + kData +
+                "test.mgf:3");
+}
+
+// An MGF file included from pbrt: the chain runs on through the Include directive.
+TEST(MgfReader, ErrorsNameThePbrtIncludeToo) {
+  std::string main = kData + "main.pbrt";
+  try {
+    read_scene_string("WorldBegin\n  Include \"cycle_a.mgf\"\n", main);
+    FAIL();
+  } catch (const SceneError& e) {
+    EXPECT_EQ(std::string(e.what()), kData + "cycle_b.mgf:1: error: include cycle: '" + kData +
+                                         "cycle_a.mgf' is already being read\n"
+                                         "  included from " + kData + "cycle_a.mgf:1\n"
+                                         "  included from " + main + ":2:3");
   }
 }
 

@@ -144,12 +144,20 @@ void PbrtWriter::make_named_medium(const std::string& n, ParamDict p, FileLoc) {
 void PbrtWriter::medium_interface(const std::string& i, const std::string& o, FileLoc) {
   line(fmt::format("MediumInterface {} {}", quoted(i), quoted(o)));
 }
-void PbrtWriter::shape(const std::string& n, ParamDict p, FileLoc) {
-  // Only plain meshes (positions, optional normals, indices) become PLY files.
+void PbrtWriter::shape(const std::string& n, ParamDict p, FileLoc loc) {
+  // Only plain meshes (positions, optional normals, indices) become PLY files; "onesided",
+  // which every shape takes, stays on the plymesh.
+  auto in_ply = [](const Parameter& q) {
+    return q.name == "P" || q.name == "N" || q.name == "indices";
+  };
   bool plain = n == "trianglemesh" && p.find("P") && p.find("indices");
-  for (const Parameter& q : p.parameters()) plain &= q.name == "P" || q.name == "N" || q.name == "indices";
+  for (const Parameter& q : p.parameters()) plain &= in_ply(q) || q.name == "onesided";
   if (!plain) return directive("Shape " + quoted(n), p);
-  line(fmt::format("Shape \"plymesh\" \"string filename\" [ {} ]", quoted(write_ply(p))));
+  std::vector<Parameter> rest = {
+      Parameter{ParamType::String, "filename", {}, {write_ply(p)}, {}, loc, false}};
+  for (const Parameter& q : p.parameters())
+    if (!in_ply(q)) rest.push_back(q);
+  directive("Shape \"plymesh\"", ParamDict(std::move(rest), loc));
 }
 void PbrtWriter::light_source(const std::string& n, ParamDict p, FileLoc) { directive("LightSource " + quoted(n), p); }
 void PbrtWriter::area_light_source(const std::string& n, ParamDict p, FileLoc) {

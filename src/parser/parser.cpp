@@ -14,11 +14,11 @@ namespace {
 
 class Parser {
  public:
-  Parser(ParserTarget& target, std::string search_directory)
-      : target_(target), search_directory_(std::move(search_directory)) {}
+  Parser(ParserTarget& target, std::string search_directory, const ImportOptions& options)
+      : target_(target), search_directory_(std::move(search_directory)), options_(options) {}
 
   // Reads `path` (pbrt, or a format with a registered importer); `requested_at` is where it
-  // was named.
+  // was named, which its locations keep as their include chain.
   void read_file(const std::string& path, const FileLoc& requested_at);
   void read_text(const std::string& text, const std::string& filename);
 
@@ -34,6 +34,7 @@ class Parser {
 
   ParserTarget& target_;
   std::string search_directory_;
+  const ImportOptions& options_;
   std::vector<std::filesystem::path> open_files_;  // being read now, to detect include cycles
   bool warned_transform_begin_ = false;
 };
@@ -46,7 +47,7 @@ std::filesystem::path canonical_or_same(const std::string& path) {
 
 void Parser::read_file(const std::string& path, const FileLoc& requested_at) {
   if (const SceneImporter* importer = find_scene_importer(path, requested_at)) {
-    (*importer)(path, target_, requested_at);
+    (*importer)(path, target_, requested_at, options_);
     return;
   }
   std::filesystem::path canonical = canonical_or_same(path);
@@ -60,7 +61,7 @@ void Parser::read_file(const std::string& path, const FileLoc& requested_at) {
 }
 
 void Parser::read_text(const std::string& text, const std::string& filename) {
-  Tokenizer tokens(text, std::make_shared<const std::string>(filename));
+  Tokenizer tokens(text, source_file(filename));
   open_files_.push_back(canonical_or_same(filename));
   read_tokens(tokens);
   open_files_.pop_back();
@@ -259,14 +260,15 @@ std::string scene_search_directory(const std::string& main_file) {
   return std::filesystem::path(main_file).parent_path().string();
 }
 
-void parse_file(const std::string& path, ParserTarget& target) {
-  Parser parser(target, scene_search_directory(path));
+void parse_file(const std::string& path, ParserTarget& target, const ImportOptions& options) {
+  Parser parser(target, scene_search_directory(path), options);
   parser.read_file(path, FileLoc{});
   target.end_of_files();
 }
 
-void parse_string(const std::string& text, ParserTarget& target, const std::string& filename) {
-  Parser parser(target, scene_search_directory(filename));
+void parse_string(const std::string& text, ParserTarget& target, const std::string& filename,
+                  const ImportOptions& options) {
+  Parser parser(target, scene_search_directory(filename), options);
   parser.read_text(text, filename);
   target.end_of_files();
 }

@@ -368,8 +368,30 @@ TEST_F(ParserFiles, ErrorsInIncludedFilesNameThatFile) {
     parse_file(main, t);
     FAIL();
   } catch (const SceneError& e) {
-    EXPECT_EQ(e.what(), path("bad.pbrt") + ":2:13: error: Translate expects a number, found 'x'");
+    EXPECT_EQ(e.what(), path("bad.pbrt") + ":2:13: error: Translate expects a number, found 'x'\n"
+                                           "  included from " + main + ":1:1");
   }
+}
+
+// Errors and warnings name every Include/Import that led to the file, innermost first.
+TEST_F(ParserFiles, MessagesNameTheIncludeChain) {
+  std::string inner = write("sub/inner.pbrt", "TransformBegin TransformEnd\nTranslate 1 x\n");
+  std::string mid = write("mid.pbrt", "Identity\n Import \"sub/inner.pbrt\"\n");
+  std::string main = write("main.pbrt", "WorldBegin\n\n  Include \"mid.pbrt\"\n");
+  std::string chain = "\n  included from " + mid + ":2:2\n  included from " + main + ":3:3";
+  RecordingTarget t;
+  testing::internal::CaptureStderr();
+  try {
+    parse_file(main, t);
+    FAIL();
+  } catch (const SceneError& e) {
+    EXPECT_EQ(e.what(), inner + ":2:13: error: Translate expects a number, found 'x'" + chain);
+    EXPECT_EQ(e.message(), "Translate expects a number, found 'x'");
+    EXPECT_EQ(e.loc().to_string(), inner + ":2:13");
+  }
+  EXPECT_EQ(testing::internal::GetCapturedStderr(),
+            inner + ":1:1: warning: TransformBegin/TransformEnd are deprecated (pbrt-v3); use "
+                    "AttributeBegin/AttributeEnd" + chain + "\n");
 }
 
 TEST_F(ParserFiles, MissingIncludeFile) {
@@ -405,7 +427,8 @@ TEST_F(ParserFiles, IncludeCycle) {
     FAIL();
   } catch (const SceneError& e) {
     EXPECT_EQ(e.what(), path("b.pbrt") + ":3:2: error: include cycle: '" + path("a.pbrt") +
-                            "' is already being read");
+                            "' is already being read\n  included from " + path("a.pbrt") +
+                            ":2:1\n  included from " + main + ":1:1");
   }
 }
 
@@ -433,17 +456,22 @@ TEST_F(ParserFiles, ForeignFormatWithoutImporter) {
   }
 }
 
+// The importer names the file it was given and the curve divisions of the options it got.
 TEST_F(ParserFiles, RegisteredImporterReadsInPlace) {
-  register_scene_importer(
-      ".testfmt", [](const std::string& file, ParserTarget& target, const FileLoc& loc) {
-        target.named_material(std::filesystem::path(file).filename().string(), loc);
-      });
+  register_scene_importer(".testfmt", [](const std::string& file, ParserTarget& target,
+                                         const FileLoc& loc, const ImportOptions& options) {
+    target.named_material(std::filesystem::path(file).filename().string() + " " +
+                              std::to_string(options.curve_divisions.value_or(0)),
+                          loc);
+  });
   std::string main = write("main.pbrt", "Identity\nImport \"sub/x.testfmt\"\nIdentity\n");
   RecordingTarget t;
-  parse_file(main, t);
+  ImportOptions options;
+  options.curve_divisions = 7;
+  parse_file(main, t, options);
   std::vector<std::string> expected = {"identity @1:1",
                                        "import_begin " + path("sub/x.testfmt") + " @2:1",
-                                       "named_material x.testfmt @2:1",
+                                       "named_material x.testfmt 7 @2:1",
                                        "import_end @2:1",
                                        "identity @3:1",
                                        "end_of_files"};
@@ -451,7 +479,7 @@ TEST_F(ParserFiles, RegisteredImporterReadsInPlace) {
   RecordingTarget direct;  // a main file in that format too
   parse_file(path("y.testfmt"), direct);
   EXPECT_EQ(direct.calls,
-            (std::vector<std::string>{"named_material y.testfmt @0:0", "end_of_files"}));
+            (std::vector<std::string>{"named_material y.testfmt 0 @0:0", "end_of_files"}));
 }
 
 }  // namespace

@@ -443,15 +443,16 @@ void SceneBuilder::check_references() const {
     for (const ShapeEntity& s : def.shapes) check_material(s);
 }
 
-SceneDescription read_scene_file(const std::string& path) {
+SceneDescription read_scene_file(const std::string& path, const ImportOptions& options) {
   SceneBuilder builder(scene_search_directory(path));
-  parse_file(path, builder);
+  parse_file(path, builder, options);
   return std::move(builder.scene());
 }
 
-SceneDescription read_scene_string(const std::string& text, const std::string& filename) {
+SceneDescription read_scene_string(const std::string& text, const std::string& filename,
+                                   const ImportOptions& options) {
   SceneBuilder builder(scene_search_directory(filename));
-  parse_string(text, builder, filename);
+  parse_string(text, builder, filename, options);
   return std::move(builder.scene());
 }
 

@@ -10,6 +10,7 @@
 
 #include "parser/parser_target.h"
 #include "parser/scene_description.h"
+#include "parser/scene_importer.h"
 
 namespace entropic {
 
@@ -109,10 +110,12 @@ class SceneBuilder : public ParserTarget {
   bool warned_end_time_ = false;
 };
 
-// Parses a scene file (and what it includes) into its description.
-SceneDescription read_scene_file(const std::string& path);
+// Parses a scene file (and what it includes) into its description; `options` go to the
+// importers of non-pbrt files.
+SceneDescription read_scene_file(const std::string& path, const ImportOptions& options = {});
 // The same for text; `filename` names it in messages and places its search directory.
 SceneDescription read_scene_string(const std::string& text,
-                                   const std::string& filename = "<string>");
+                                   const std::string& filename = "<string>",
+                                   const ImportOptions& options = {});
 
 }  // namespace entropic

@@ -536,7 +536,8 @@ TEST_F(SceneBuilderFiles, ImportedFilesKeepTheirGraphicsState) {
     FAIL();
   } catch (const SceneError& e) {
     EXPECT_EQ(e.what(), (dir_ / "open.pbrt").string() +
-                            ":2:2: error: AttributeBegin without a matching AttributeEnd");
+                            ":2:2: error: AttributeBegin without a matching AttributeEnd\n"
+                            "  included from " + bad + ":2:1");
   }
   std::string closes = write("closes.pbrt", "AttributeEnd\n");
   std::string bad2 = write("bad2.pbrt", "WorldBegin\nAttributeBegin\nImport \"closes.pbrt\"\n");
@@ -544,8 +545,8 @@ TEST_F(SceneBuilderFiles, ImportedFilesKeepTheirGraphicsState) {
     read_scene_file(bad2);
     FAIL();
   } catch (const SceneError& e) {
-    EXPECT_EQ(e.what(),
-              closes + ":1:1: error: AttributeEnd does not match the Import at " + bad2 + ":3:1");
+    EXPECT_EQ(e.what(), closes + ":1:1: error: AttributeEnd does not match the Import at " + bad2 +
+                            ":3:1\n  included from " + bad2 + ":3:1");
   }
 }
 
@@ -560,6 +561,7 @@ TEST_F(SceneBuilderFiles, ImportOnlyInTheWorldBlock) {
   }
 }
 
+// Reported at the end of all files, the error still names how the file was reached.
 TEST_F(SceneBuilderFiles, UnclosedAttributeBeginInAnIncludedFile) {
   std::string part = write("part.pbrt", "\nAttributeBegin\n");
   std::string main = write("main.pbrt", "WorldBegin\nInclude \"part.pbrt\"\n");
@@ -567,7 +569,8 @@ TEST_F(SceneBuilderFiles, UnclosedAttributeBeginInAnIncludedFile) {
     read_scene_file(main);
     FAIL();
   } catch (const SceneError& e) {
-    EXPECT_EQ(e.what(), part + ":2:1: error: AttributeBegin without a matching AttributeEnd");
+    EXPECT_EQ(e.what(), part + ":2:1: error: AttributeBegin without a matching AttributeEnd\n"
+                               "  included from " + main + ":2:1");
   }
 }
 

@@ -40,8 +40,8 @@ std::string describe(const Token& token) {
   }
 }
 
-Tokenizer::Tokenizer(std::string text, std::shared_ptr<const std::string> file_name)
-    : text_(std::move(text)), file_(std::move(file_name)) {}
+Tokenizer::Tokenizer(std::string text, std::shared_ptr<const SourceFile> file)
+    : text_(std::move(text)), file_(std::move(file)) {}
 
 Tokenizer Tokenizer::from_file(const std::string& path, const FileLoc& requested_at) {
   std::ifstream in(path, std::ios::binary | std::ios::ate);
@@ -54,7 +54,7 @@ Tokenizer Tokenizer::from_file(const std::string& path, const FileLoc& requested
   in.seekg(0);
   if (!in.read(text.data(), std::streamsize(size)))
     throw_error(requested_at, "cannot read scene file '{}'", path);
-  return Tokenizer(std::move(text), std::make_shared<const std::string>(path));
+  return Tokenizer(std::move(text), source_file(path, requested_at));
 }
 
 Token Tokenizer::next() {

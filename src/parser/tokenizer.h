@@ -31,8 +31,9 @@ std::string describe(const Token& token);
 
 class Tokenizer {
  public:
-  Tokenizer(std::string text, std::shared_ptr<const std::string> file_name);
-  // Reads `path`; an unreadable file is a SceneError at `requested_at`.
+  Tokenizer(std::string text, std::shared_ptr<const SourceFile> file);
+  // Reads `path`, which was named at `requested_at` (its include chain); an unreadable file
+  // is a SceneError there.
   static Tokenizer from_file(const std::string& path, const FileLoc& requested_at);
 
   Token next();         // the End token once the input is exhausted (and ever after)
@@ -47,7 +48,7 @@ class Tokenizer {
   Token scan_word();
 
   std::string text_;
-  std::shared_ptr<const std::string> file_;
+  std::shared_ptr<const SourceFile> file_;
   size_t pos_ = 0;
   int line_ = 1, column_ = 1;
   std::optional<Token> peeked_;

@@ -8,7 +8,7 @@ namespace entropic {
 namespace {
 
 Tokenizer tokenize(const std::string& text) {
-  return Tokenizer(text, std::make_shared<const std::string>("t.pbrt"));
+  return Tokenizer(text, source_file("t.pbrt"));
 }
 
 std::string error_of(const std::string& text) {
@@ -101,7 +101,7 @@ TEST(Tokenizer, Errors) {
 }
 
 TEST(Tokenizer, MissingFile) {
-  FileLoc at{std::make_shared<const std::string>("main.pbrt"), 4, 2};
+  FileLoc at{source_file("main.pbrt"), 4, 2};
   try {
     Tokenizer::from_file("/nonexistent/x.pbrt", at);
     FAIL();

@@ -10,7 +10,7 @@
 namespace entropic::testing {
 
 inline FileLoc test_loc(int line) {
-  return FileLoc{std::make_shared<const std::string>("s.pbrt"), line, 5};
+  return FileLoc{source_file("s.pbrt"), line, 5};
 }
 
 inline Parameter int_param(const std::string& name, int v, int line = 1) {

@@ -14,12 +14,9 @@ namespace {
 static_assert(sizeof(Point3) == 3 * sizeof(float), "Embree reads positions as packed float3");
 static_assert(sizeof(int) == sizeof(unsigned), "Embree reads indices as uint3");
 
-// Embree's user-geometry callbacks for analytic geometry; the user pointer is the Geometry.
-void user_bounds(const RTCBoundsFunctionArguments* args) {
-  const auto* geometry = static_cast<const Geometry*>(args->geometryUserPtr);
-  Bounds3 b = geometry->primitive_bounds(int(args->primID));
-  *args->bounds_o = RTCBounds{b.min.x, b.min.y, b.min.z, 0, b.max.x, b.max.y, b.max.z, 0};
-}
+// Embree's callbacks get the Primitive as their user pointer, and the ray in the space of the
+// geometry (instance space inside an instance), as Geometry expects it.
+const Primitive& primitive_of(void* user) { return *static_cast<const Primitive*>(user); }
 
 Ray ray_from(RTCRayN* rays, unsigned n, unsigned i) {
   return Ray{{RTCRayN_org_x(rays, n, i), RTCRayN_org_y(rays, n, i), RTCRayN_org_z(rays, n, i)},
@@ -27,16 +24,38 @@ Ray ray_from(RTCRayN* rays, unsigned n, unsigned i) {
              RTCRayN_tfar(rays, n, i)};
 }
 
+bool seen_from_front(const Primitive& primitive, int prim, const Ray& ray,
+                     const PrimitiveHit& hit) {
+  return dot(primitive.geometry->hit_normal(prim, ray, hit), ray.d) < 0;
+}
+
+void user_bounds(const RTCBoundsFunctionArguments* args) {
+  Bounds3 b = primitive_of(args->geometryUserPtr).geometry->primitive_bounds(int(args->primID));
+  *args->bounds_o = RTCBounds{b.min.x, b.min.y, b.min.z, 0, b.max.x, b.max.y, b.max.z, 0};
+}
+
+// The closest hit with t in (tmin, ray.tmax) that a one-sided primitive shows: a quadric has
+// at most two roots along a ray, so the loop ends after the second.
+std::optional<PrimitiveHit> visible_hit(const Primitive& primitive, int prim, const Ray& ray,
+                                        float tmin) {
+  std::optional<PrimitiveHit> hit = primitive.geometry->intersect(prim, ray, tmin);
+  while (hit && hit->t < ray.tmax && primitive.one_sided &&
+         !seen_from_front(primitive, prim, ray, *hit))
+    hit = primitive.geometry->intersect(prim, ray, hit->t);
+  if (hit && !(hit->t < ray.tmax)) return std::nullopt;
+  return hit;
+}
+
 void user_intersect(const RTCIntersectFunctionNArguments* args) {
-  const auto* geometry = static_cast<const Geometry*>(args->geometryUserPtr);
+  const Primitive& primitive = primitive_of(args->geometryUserPtr);
   RTCRayN* rays = RTCRayHitN_RayN(args->rayhit, args->N);
   RTCHitN* hits = RTCRayHitN_HitN(args->rayhit, args->N);
   for (unsigned i = 0; i < args->N; ++i) {
     if (args->valid[i] != -1) continue;
-    Ray ray = ray_from(rays, args->N, i);
-    std::optional<PrimitiveHit> hit =
-        geometry->intersect(int(args->primID), ray, RTCRayN_tnear(rays, args->N, i));
-    if (!hit || !(hit->t < ray.tmax)) continue;
+    std::optional<PrimitiveHit> hit = visible_hit(primitive, int(args->primID),
+                                                  ray_from(rays, args->N, i),
+                                                  RTCRayN_tnear(rays, args->N, i));
+    if (!hit) continue;
     RTCRayN_tfar(rays, args->N, i) = hit->t;
     RTCHitN_u(hits, args->N, i) = hit->u;
     RTCHitN_v(hits, args->N, i) = hit->v;
@@ -51,13 +70,27 @@ void user_intersect(const RTCIntersectFunctionNArguments* args) {
 }
 
 void user_occluded(const RTCOccludedFunctionNArguments* args) {
-  const auto* geometry = static_cast<const Geometry*>(args->geometryUserPtr);
+  const Primitive& primitive = primitive_of(args->geometryUserPtr);
   for (unsigned i = 0; i < args->N; ++i) {
     if (args->valid[i] != -1) continue;
-    Ray ray = ray_from(args->ray, args->N, i);
-    std::optional<PrimitiveHit> hit =
-        geometry->intersect(int(args->primID), ray, RTCRayN_tnear(args->ray, args->N, i));
-    if (hit && hit->t < ray.tmax) RTCRayN_tfar(args->ray, args->N, i) = -kInfinity;
+    if (visible_hit(primitive, int(args->primID), ray_from(args->ray, args->N, i),
+                    RTCRayN_tnear(args->ray, args->N, i)))
+      RTCRayN_tfar(args->ray, args->N, i) = -kInfinity;
+  }
+}
+
+// For one-sided triangle meshes (both closest-hit and occlusion queries): Embree offers each
+// candidate hit, with the ray's tfar at its distance; a back hit is rejected and traversal
+// goes on behind it.
+void cull_back_hits(const RTCFilterFunctionNArguments* args) {
+  const Primitive& primitive = primitive_of(args->geometryUserPtr);
+  for (unsigned i = 0; i < args->N; ++i) {
+    if (args->valid[i] != -1) continue;
+    PrimitiveHit hit{RTCRayN_tfar(args->ray, args->N, i), RTCHitN_u(args->hit, args->N, i),
+                     RTCHitN_v(args->hit, args->N, i)};
+    if (!seen_from_front(primitive, int(RTCHitN_primID(args->hit, args->N, i)),
+                         ray_from(args->ray, args->N, i), hit))
+      args->valid[i] = 0;
   }
 }
 
@@ -105,7 +138,9 @@ struct EmbreeScene::Impl {
     return scene;
   }
 
-  void attach(RTCScene scene, const Geometry& geometry, unsigned id) {
+  // `primitive` must stay where it is: Embree's callbacks keep its address.
+  void attach(RTCScene scene, const Primitive& primitive, unsigned id) {
+    const Geometry& geometry = *primitive.geometry;
     size_t count = geometry.primitive_count();
     if (count == 0) return;
     RTCGeometry g;
@@ -118,14 +153,18 @@ struct EmbreeScene::Impl {
         std::memcpy(vertices, mesh->positions.data(), mesh->positions.size() * sizeof(Point3));
       rtcSetSharedGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
                                  mesh->indices.data(), 0, 3 * sizeof(int), count);
+      if (primitive.one_sided) {
+        rtcSetGeometryIntersectFilterFunction(g, cull_back_hits);
+        rtcSetGeometryOccludedFilterFunction(g, cull_back_hits);
+      }
     } else {
       g = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_USER);
       rtcSetGeometryUserPrimitiveCount(g, unsigned(count));
-      rtcSetGeometryUserData(g, const_cast<Geometry*>(&geometry));
       rtcSetGeometryBoundsFunction(g, user_bounds, nullptr);
       rtcSetGeometryIntersectFunction(g, user_intersect);
       rtcSetGeometryOccludedFunction(g, user_occluded);
     }
+    rtcSetGeometryUserData(g, const_cast<Primitive*>(&primitive));
     rtcCommitGeometry(g);
     rtcAttachGeometryByID(scene, g, id);
     rtcReleaseGeometry(g);
@@ -169,7 +208,7 @@ EmbreeScene::EmbreeScene(std::vector<Primitive> world,
     d.primitives = std::move(primitives);
     d.scene = s.new_scene();
     for (size_t i = 0; i < d.primitives.size(); ++i)
-      s.attach(d.scene, *d.primitives[i].geometry, unsigned(i));
+      s.attach(d.scene, d.primitives[i], unsigned(i));
     rtcCommitScene(d.scene);
     s.check(fmt::format("building object '{}'", name).c_str());
   }
@@ -177,7 +216,7 @@ EmbreeScene::EmbreeScene(std::vector<Primitive> world,
   s.world_primitives = std::move(world);
   s.world = s.new_scene();
   for (size_t i = 0; i < s.world_primitives.size(); ++i)
-    s.attach(s.world, *s.world_primitives[i].geometry, unsigned(i));
+    s.attach(s.world, s.world_primitives[i], unsigned(i));
   for (const InstancePlacement& p : placements) {
     auto it = s.definitions.find(p.name);
     if (it == s.definitions.end())

@@ -19,6 +19,7 @@ struct Primitive {
   std::shared_ptr<const Geometry> geometry;
   const Material* material = nullptr;
   std::vector<const Light*> area_lights;  // empty, or geometry->primitive_count() entries
+  bool one_sided = false;  // rays that reach the back of the geometric normal pass through
 };
 
 struct InstancePlacement {

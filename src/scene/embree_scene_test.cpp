@@ -10,9 +10,10 @@ namespace entropic {
 namespace {
 
 std::shared_ptr<Geometry> shape(const std::string& name, std::vector<Parameter> params,
-                                const Transform& t = {}) {
+                                const Transform& t = {}, bool reverse_orientation = false) {
   ShapeContext ctx;
   ctx.object_to_world = t;
+  ctx.reverse_orientation = reverse_orientation;
   auto g = shape_registry().create(name, ParamDict(std::move(params)), ctx, {});
   return g.at(0);
 }
@@ -25,8 +26,9 @@ Parameter numbers(ParamType type, const std::string& name, std::vector<double> v
 std::shared_ptr<Geometry> triangle() {
   return shape("trianglemesh", {numbers(ParamType::Point3, "P", {0, 0, 0, 1, 0, 0, 0, 1, 0})});
 }
-std::shared_ptr<Geometry> sphere(const Transform& t = Transform::translate({0, 0, 5})) {
-  return shape("sphere", {}, t);
+std::shared_ptr<Geometry> sphere(const Transform& t = Transform::translate({0, 0, 5}),
+                                 bool reverse_orientation = false) {
+  return shape("sphere", {}, t, reverse_orientation);
 }
 
 // Distinct pointers for identity checks; never dereferenced.
@@ -115,6 +117,60 @@ TEST(EmbreeScene, InstancesHitAtTheirPlacement) {
   EXPECT_NEAR(bounds.max.x, 22, 1e-4);
   EXPECT_NEAR(bounds.max.y, 21, 1e-4);
   EXPECT_NEAR(bounds.min.z, -2, 1e-4);
+}
+
+// The triangle faces +z (its winding). One-sided, it is hit from above only; from below, the
+// ray goes on to a two-sided copy at z = 1.
+TEST(EmbreeScene, OneSidedTrianglesAreInvisibleFromBehind) {
+  std::vector<Primitive> world = {{triangle(), kMaterial, {}, true}};
+  world.push_back({shape("trianglemesh",
+                         {numbers(ParamType::Point3, "P", {0, 0, 1, 1, 0, 1, 0, 1, 1})}),
+                   nullptr, {}});
+  EmbreeScene scene(std::move(world), {}, {});
+  auto front = scene.intersect(Ray{{0.25f, 0.25f, 0.5f}, {0, 0, -1}});
+  ASSERT_TRUE(front);
+  EXPECT_NEAR(front->t, 0.5f, 1e-6);
+  EXPECT_EQ(front->material, kMaterial);
+  auto behind = scene.intersect(Ray{{0.25f, 0.25f, -1}, {0, 0, 1}});
+  ASSERT_TRUE(behind);
+  EXPECT_NEAR(behind->t, 2, 1e-6);
+  EXPECT_EQ(behind->material, nullptr);
+  EXPECT_TRUE(scene.occluded(Ray{{0.25f, 0.25f, 0.5f}, {0, 0, -1}, 1}));
+  EXPECT_FALSE(scene.occluded(Ray{{0.25f, 0.25f, -1}, {0, 0, 1}, 1.5f}));
+}
+
+// Turned 180 degrees about x, the instanced triangle lies at y in [-1, 0] facing -z: the cull
+// compares the normal and the ray in the same (instance) space.
+TEST(EmbreeScene, OneSidedInstancesCullInTheirOwnSpace) {
+  std::map<std::string, std::vector<Primitive>> objects;
+  objects["panel"] = {{triangle(), kMaterial, {}, true}};
+  EmbreeScene scene({}, std::move(objects), {{"panel", Transform::rotate(180, {1, 0, 0})}});
+  auto front = scene.intersect(Ray{{0.25f, -0.25f, -1}, {0, 0, 1}});
+  ASSERT_TRUE(front);
+  EXPECT_NEAR(front->t, 1, 1e-5);
+  expect_vec_near(front->n, {0, 0, -1});
+  EXPECT_FALSE(scene.intersect(Ray{{0.25f, -0.25f, 1}, {0, 0, -1}}));
+  EXPECT_TRUE(scene.occluded(Ray{{0.25f, -0.25f, -1}, {0, 0, 1}, 2}));
+  EXPECT_FALSE(scene.occluded(Ray{{0.25f, -0.25f, 1}, {0, 0, -1}, 2}));
+}
+
+// A one-sided unit sphere at the origin is seen from outside only; turned inside out
+// (ReverseOrientation) it shows its far side to a ray from outside, t = 4 from z = -3.
+TEST(EmbreeScene, OneSidedQuadricsShowTheirFrontRoot) {
+  EmbreeScene outward({{sphere(Transform()), nullptr, {}, true}}, {}, {});
+  auto a = outward.intersect(Ray{{0, 0, -3}, {0, 0, 1}});
+  ASSERT_TRUE(a);
+  EXPECT_NEAR(a->t, 2, 1e-5);
+  EXPECT_FALSE(outward.intersect(Ray{{0, 0, 0}, {0, 0, 1}}));
+  EXPECT_FALSE(outward.occluded(Ray{{0, 0, 0}, {0, 0, 1}, 5}));
+
+  EmbreeScene inward({{sphere(Transform(), true), nullptr, {}, true}}, {}, {});
+  auto b = inward.intersect(Ray{{0, 0, -3}, {0, 0, 1}});
+  ASSERT_TRUE(b);
+  EXPECT_NEAR(b->t, 4, 1e-5);
+  expect_vec_near(b->n, {0, 0, -1});
+  EXPECT_FALSE(inward.occluded(Ray{{0, 0, -3}, {0, 0, 1}, 3}));
+  EXPECT_TRUE(inward.occluded(Ray{{0, 0, -3}, {0, 0, 1}, 5}));
 }
 
 TEST(EmbreeScene, UnknownObjectIsAnError) {

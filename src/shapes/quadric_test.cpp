@@ -286,7 +286,8 @@ TEST(Quadrics, ParameterErrorsPointAtTheParameter) {
             "shapes.pbrt:6:7: error: disk \"innerradius\" must be in [0, radius) (radius is 1)");
   EXPECT_EQ(test::scene_error([] { make_shape("cylinder", {number_param(ParamType::Float, "height", {1}, 8)}); }),
             "shapes.pbrt:8:7: error: unknown parameter 'height' for shape 'cylinder'; valid "
-            "parameters: \"float radius\", \"float zmin\", \"float zmax\", \"float phimax\"");
+            "parameters: \"float radius\", \"float zmin\", \"float zmax\", \"float phimax\", "
+            "\"bool onesided\"");
 }
 
 }  // namespace

@@ -5,8 +5,16 @@
 namespace entropic {
 
 ShapeRegistry& shape_registry() {
-  static ShapeRegistry registry("shape");
+  static ShapeRegistry registry(
+      "shape", {{"onesided", "bool", "false",
+                 "entropic: invisible from the back of the geometric normal (MGF sides 1)"}});
   return registry;
+}
+
+bool shape_is_one_sided(const ParamDict& params) { return params.get_bool("onesided", false); }
+
+Normal3 Geometry::hit_normal(int prim, const Ray& ray, const PrimitiveHit& hit) const {
+  return interaction(prim, ray, hit).n;
 }
 
 std::optional<PrimitiveHit> Geometry::intersect(int, const Ray&, float) const {

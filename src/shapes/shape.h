@@ -59,6 +59,9 @@ class Geometry {
 
   // The full hit record from Embree's (prim, u, v, t); material and light are set by the caller.
   virtual SurfaceInteraction interaction(int prim, const Ray& ray, const PrimitiveHit& hit) const = 0;
+  // interaction(...).n alone, for culling the backs of one-sided geometry. The default
+  // computes the whole interaction.
+  virtual Normal3 hit_normal(int prim, const Ray& ray, const PrimitiveHit& hit) const;
 
   // Area measure and uniform-by-area sampling of one primitive (for area lights).
   virtual float area(int prim) const = 0;
@@ -80,6 +83,10 @@ struct ShapeContext {
 };
 
 using ShapeRegistry = Registry<std::vector<std::shared_ptr<Geometry>>, ShapeContext>;
+// Every shape also takes "bool onesided" (entropic's extension of pbrt-v4): invisible to rays
+// that arrive at the back of its geometric normal, as MGF's `sides 1` asks.
 ShapeRegistry& shape_registry();
+// The "onesided" parameter of a Shape directive (read by the scene builder, not the plugin).
+bool shape_is_one_sided(const ParamDict& params);
 
 }  // namespace entropic

@@ -15,7 +15,7 @@
 namespace entropic::test {
 
 inline FileLoc loc_at(int line) {
-  static auto file = std::make_shared<const std::string>("shapes.pbrt");
+  static auto file = source_file("shapes.pbrt");
   return FileLoc{file, line, 7};
 }
 

@@ -39,6 +39,22 @@ TriangleMeshGeometry::TriangleMeshGeometry(TriangleMesh world_mesh) : mesh_(std:
   }
 }
 
+TriangleMeshGeometry::Normals TriangleMeshGeometry::normals(int prim, float b1, float b2) const {
+  Normals s{face_normals_[prim], face_normals_[prim]};
+  // Shading normals, where given, decide the side of the geometric normal.
+  if (!mesh_.normals.empty()) {
+    const int* v = &mesh_.indices[3 * prim];
+    Normal3 ns = mesh_.normals[v[0]] * (1 - b1 - b2) + mesh_.normals[v[1]] * b1 +
+                 mesh_.normals[v[2]] * b2;
+    if (length_squared(ns) > 0) {
+      s.ns = normalize(ns);
+      if (mesh_.reverse_orientation) s.ns = -s.ns;
+      s.n = face_forward(s.n, s.ns);
+    }
+  }
+  return s;
+}
+
 TriangleMeshGeometry::SurfacePoint TriangleMeshGeometry::evaluate(int prim, float b1,
                                                                   float b2) const {
   const int* v = &mesh_.indices[3 * prim];
@@ -47,17 +63,7 @@ TriangleMeshGeometry::SurfacePoint TriangleMeshGeometry::evaluate(int prim, floa
                &p2 = mesh_.positions[v[2]];
   SurfacePoint s;
   s.p = p0 * b0 + p1 * b1 + p2 * b2;
-  s.n = face_normals_[prim];
-  s.ns = s.n;
-  // Shading normals, where given, decide the side of the geometric normal.
-  if (!mesh_.normals.empty()) {
-    Normal3 ns = mesh_.normals[v[0]] * b0 + mesh_.normals[v[1]] * b1 + mesh_.normals[v[2]] * b2;
-    if (length_squared(ns) > 0) {
-      s.ns = normalize(ns);
-      if (mesh_.reverse_orientation) s.ns = -s.ns;
-      s.n = face_forward(s.n, s.ns);
-    }
-  }
+  s.normals = normals(prim, b1, b2);
   if (mesh_.uvs.empty())
     s.uv = kDefaultUV[0] * b0 + kDefaultUV[1] * b1 + kDefaultUV[2] * b2;
   else
@@ -71,8 +77,8 @@ SurfaceInteraction TriangleMeshGeometry::interaction(int prim, const Ray& ray,
   SurfaceInteraction si;
   si.p = s.p;
   si.t = hit.t;
-  si.n = s.n;
-  si.ns = s.ns;
+  si.n = s.normals.n;
+  si.ns = s.normals.ns;
   si.uv = s.uv;
   si.wo = -normalize(ray.d);
 
@@ -100,7 +106,7 @@ SurfaceInteraction TriangleMeshGeometry::interaction(int prim, const Ray& ray,
 ShapeSample TriangleMeshGeometry::sample(int prim, Point2 u) const {
   auto b = sample_uniform_triangle(u);
   SurfacePoint s = evaluate(prim, b[1], b[2]);
-  return ShapeSample{s.p, s.n, s.uv, 1 / area(prim)};
+  return ShapeSample{s.p, s.normals.n, s.uv, 1 / area(prim)};
 }
 
 std::optional<float> TriangleMeshGeometry::spherical_sampling_area(int prim,
@@ -136,7 +142,7 @@ std::optional<ShapeSample> TriangleMeshGeometry::sample_solid_angle(int prim, co
   float b1 = std::clamp(dot(cross(p0 - p2, p - p2), ng) * inv_area2, 0.0f, 1.0f);
   float b2 = std::clamp(dot(cross(p1 - p0, p - p0), ng) * inv_area2, 0.0f, 1.0f - b1);
   SurfacePoint s = evaluate(prim, b1, b2);
-  return ShapeSample{s.p, s.n, s.uv, 1 / *omega};
+  return ShapeSample{s.p, s.normals.n, s.uv, 1 / *omega};
 }
 
 float TriangleMeshGeometry::pdf_solid_angle(int prim, const Point3& ref,

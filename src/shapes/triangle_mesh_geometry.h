@@ -17,6 +17,9 @@ class TriangleMeshGeometry final : public Geometry {
   Bounds3 bounds() const override { return bounds_; }
   const TriangleMesh* mesh() const override { return &mesh_; }
   SurfaceInteraction interaction(int prim, const Ray& ray, const PrimitiveHit& hit) const override;
+  Normal3 hit_normal(int prim, const Ray&, const PrimitiveHit& hit) const override {
+    return normals(prim, hit.u, hit.v).n;
+  }
   float area(int prim) const override { return areas_[prim]; }
   ShapeSample sample(int prim, Point2 u) const override;
   // Uniform sampling of the spherical triangle the primitive subtends (Arvo 1995) when its
@@ -26,12 +29,17 @@ class TriangleMeshGeometry final : public Geometry {
   float pdf_solid_angle(int prim, const Point3& ref, const SurfaceInteraction& hit) const override;
 
  private:
+  struct Normals {
+    Normal3 n, ns;  // geometric (on the side of ns, if the mesh has normals) and shading
+  };
   struct SurfacePoint {
     Point3 p;
-    Normal3 n, ns;
+    Normals normals;
     Point2 uv;
   };
-  // Position, normals and uv at barycentrics (1 - b1 - b2, b1, b2) of triangle `prim`.
+  // The normals at barycentrics (1 - b1 - b2, b1, b2) of triangle `prim`.
+  Normals normals(int prim, float b1, float b2) const;
+  // Position, normals and uv there.
   SurfacePoint evaluate(int prim, float b1, float b2) const;
   // The solid angle the triangle subtends from ref, if spherical sampling applies to it.
   std::optional<float> spherical_sampling_area(int prim, const Point3& ref) const;

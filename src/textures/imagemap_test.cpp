@@ -12,7 +12,7 @@
 namespace entropic {
 namespace {
 
-FileLoc loc_at(int line) { return FileLoc{std::make_shared<const std::string>("i.pbrt"), line, 4}; }
+FileLoc loc_at(int line) { return FileLoc{source_file("i.pbrt"), line, 4}; }
 
 Parameter string_param(const std::string& name, const std::string& v, int line = 1) {
   Parameter p{ParamType::String, name, {}, {v}, {}, {}};

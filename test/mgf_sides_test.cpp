@@ -1,0 +1,66 @@
+// MGF's `sides`: a one-sided surface is invisible from behind (to camera and shadow rays), a
+// two-sided one is not; both as imported and after `entropic convert`.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "core/math.h"
+#include "render_helpers.h"
+
+namespace entropic {
+namespace {
+
+namespace fs = std::filesystem;
+
+// A grey two-sided emitter (ed 10: L = 10 / pi) at y = 5 behind a wall at y = 3 that faces it
+// (its winding normal is +y), both 2 m wide around x = 0, z = 0; the camera at the origin
+// looks down +y at the back of the wall.
+std::string scene(int wall_sides) {
+  return "m glow =\n\ted 10\n"
+         "v a =\n\tp -1 5 -1\nv b =\n\tp 1 5 -1\nv c =\n\tp 1 5 1\nv d =\n\tp -1 5 1\n"
+         "f a b c d\n"
+         "m wall =\n\tsides " + std::to_string(wall_sides) + "\n\trd 0.5\n"
+         "v e =\n\tp -1 3 -1\nv f =\n\tp -1 3 1\nv g =\n\tp 1 3 1\nv h =\n\tp 1 3 -1\n"
+         "f e f g h\n";
+}
+
+class MgfSides : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("entropic-mgf-sides-" +
+            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    fs::create_directories(dir_);
+    options_.look_at = ImportOptions::LookAt{Point3(0, 0, 0), Point3(0, 5, 0), Vec3(0, 0, 1)};
+    options_.fov = 20;
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  // The centre pixel of a 5x5, 4 spp render of scene(wall_sides).
+  float centre(int wall_sides) {
+    std::string path = (dir_ / ("wall" + std::to_string(wall_sides) + ".mgf")).string();
+    std::ofstream(path) << scene(wall_sides);
+    return test::render_file(path, 5, 5, 4, options_).at(2, 2, 1);
+  }
+  fs::path dir_;
+  ImportOptions options_;
+};
+
+// Through the back of the one-sided wall the camera sees the emitter; the two-sided wall's
+// unlit back is black.
+TEST_F(MgfSides, OneSidedWallIsInvisibleFromBehind) {
+  EXPECT_NEAR(centre(1), 10 / kPi, 1e-4);
+  EXPECT_EQ(centre(2), 0.0f);
+}
+
+// The converted scene keeps the wall one-sided ("bool onesided" on its plymesh).
+TEST_F(MgfSides, ConvertKeepsTheWallOneSided) {
+  std::string mgf = (dir_ / "wall.mgf").string(), pbrt = (dir_ / "wall.pbrt").string();
+  std::ofstream(mgf) << scene(1);
+  test::convert_scene(mgf, pbrt, options_);
+  EXPECT_TRUE(test::images_identical(test::render_file(mgf, 5, 5, 4, options_),
+                                     test::render_file(pbrt, 5, 5, 4)));
+}
+
+}  // namespace
+}  // namespace entropic
