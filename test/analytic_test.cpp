@@ -60,6 +60,36 @@ Shape "disk" "float radius" [ 100 ]
   EXPECT_NEAR(m.b, 1.6f, 0.016f);
 }
 
+// A point light (I = 1) 1 m above a diffuse floor of albedo 0.5 and 1 m below a downward
+// mirror: at the floor's centre the light gives L = 0.5 / pi, and its mirror image 3 m up adds
+// 0.5 / (9 pi) = 0.0177, a caustic path (floor, mirror, point light) that plain path tracing
+// cannot sample. pbrt-v4's "regularize" roughens the mirror after the floor's bounce, so that
+// light sampling at the mirror finds the light; both renders share every other path.
+TEST(Analytic, RegularizeFindsThePointLightCausticOfAMirror) {
+  auto render = [](const char* regularize) {
+    return mean_rgb(render_scene_text(std::string(R"(
+LookAt 0 0 1.9  0 0 0  0 1 0
+Camera "orthographic" "float screenwindow" [ -0.02 0.02 -0.02 0.02 ]
+Film "rgb" "integer xresolution" [ 8 ] "integer yresolution" [ 8 ]
+Sampler "sobol" "integer pixelsamples" [ 256 ]
+Integrator "path" "integer maxdepth" [ 5 ] "bool regularize" [ )") + regularize + R"( ]
+WorldBegin
+LightSource "point" "point3 from" [ 0 0 1 ] "rgb I" [ 1 1 1 ]
+Material "diffuse" "rgb reflectance" [ 0.5 0.5 0.5 ]
+Shape "disk" "float radius" [ 100 ]
+AttributeBegin
+Material "conductor" "spectrum reflectance" [ 300 1 800 1 ] "float roughness" [ 0 ]
+Translate 0 0 2
+ReverseOrientation
+Shape "disk" "float radius" [ 0.5 ]
+AttributeEnd
+)"));
+  };
+  RGB plain = render("false"), regularized = render("true");
+  EXPECT_NEAR(plain.g, 0.5f / kPi, 0.01f);
+  EXPECT_NEAR(regularized.g - plain.g, 0.5f / (9 * kPi), 0.004f);
+}
+
 TEST(Analytic, AmbientOcclusionOfAnOpenPlaneIsOne) {
   Image image = render_scene_text(R"(
 LookAt 0 0 1  0 0 0  0 1 0

@@ -27,8 +27,10 @@ float material_choice(const SurfaceInteraction& si) {
 
 class PathIntegrator final : public RayIntegrator {
  public:
-  PathIntegrator(int max_depth, std::string light_sampler)
-      : max_depth_(max_depth), light_sampler_kind_(std::move(light_sampler)) {}
+  PathIntegrator(int max_depth, std::string light_sampler, bool regularize)
+      : max_depth_(max_depth),
+        light_sampler_kind_(std::move(light_sampler)),
+        regularize_(regularize) {}
 
   RGB Li(const Scene& scene, const Ray& camera_ray, Sampler& sampler, ScratchBuffer& scratch,
          RayCounters& counters, FirstHit* first_hit) const override;
@@ -45,6 +47,7 @@ class PathIntegrator final : public RayIntegrator {
 
   int max_depth_;
   std::string light_sampler_kind_;
+  bool regularize_;
   std::unique_ptr<LightSampler> light_sampler_;
 };
 
@@ -73,7 +76,7 @@ RGB PathIntegrator::Li(const Scene& scene, const Ray& camera_ray, Sampler& sampl
   RGB L(0), beta(1);
   Ray ray = camera_ray;
   int depth = 0;
-  bool specular_bounce = false;
+  bool specular_bounce = false, any_non_specular_bounce = false;
   float eta_scale = 1, prev_bsdf_pdf = 0;
   LightSampleContext prev_ctx;
 
@@ -100,12 +103,16 @@ RGB PathIntegrator::Li(const Scene& scene, const Ray& camera_ray, Sampler& sampl
       if (!Le.is_black()) L += beta * Le * emission_weight(si->area_light, &*si);
     }
 
-    BSDF bsdf = si->material ? si->material->bsdf(*si, material_choice(*si), scratch) : BSDF();
+    const Material* material = si->material;
+    BSDF bsdf = material ? material->bsdf(*si, material->uses_choice() ? material_choice(*si) : 0,
+                                          scratch)
+                         : BSDF();
     if (!bsdf) {  // "interface": continue the ray as if the surface were not there
       ray = si->spawn_ray(ray.d);
       continue;
     }
     if (depth++ == max_depth_) break;
+    if (regularize_ && any_non_specular_bounce) bsdf.regularize();
 
     if (!bsdf.is_specular_only()) L += beta * sample_direct(scene, *si, bsdf, sampler, counters);
 
@@ -116,6 +123,7 @@ RGB PathIntegrator::Li(const Scene& scene, const Ray& camera_ray, Sampler& sampl
     beta *= bs->f * (abs_dot(bs->wi, si->ns) / bs->pdf);
     prev_bsdf_pdf = bs->pdf_is_proportional ? bsdf.pdf(si->wo, bs->wi) : bs->pdf;
     specular_bounce = bs->is_specular();
+    any_non_specular_bounce |= !specular_bounce;
     if (bs->is_transmission()) eta_scale *= sqr(bs->eta);
     prev_ctx = LightSampleContext{si->p, si->n, si->ns};
     ray = si->spawn_ray(bs->wi);
@@ -138,7 +146,10 @@ const Registrar kRegistrar(
                "Path tracing with next-event estimation, MIS and Russian roulette",
                {{"maxdepth", "integer", "5", "maximum number of scattering events"},
                 {"lightsampler", "string", "bvh",
-                 "how lights are chosen: uniform, power, or bvh (entropic: same as power)"}}},
+                 "how lights are chosen: uniform, power, or bvh (entropic: same as power)"},
+                {"regularize", "bool", "false",
+                 "roughen near-specular BSDFs after the first non-specular bounce (biased; "
+                 "finds caustics of point lights)"}}},
     [](const ParamDict& params, const IntegratorContext&) -> std::shared_ptr<Integrator> {
       int max_depth = params.get_int("maxdepth", 5);
       if (max_depth < 0) throw_error(params.find("maxdepth")->loc, "'maxdepth' must be >= 0");
@@ -146,7 +157,8 @@ const Registrar kRegistrar(
       if (ls != "uniform" && ls != "power" && ls != "bvh")
         throw_error(params.find("lightsampler")->loc,
                     "unknown light sampler '{}'; valid: uniform, power, bvh", ls);
-      return std::make_shared<PathIntegrator>(max_depth, ls);
+      bool regularize = params.get_bool("regularize", false);
+      return std::make_shared<PathIntegrator>(max_depth, ls, regularize);
     });
 
 // pbrt-v4's default integrator; entropic renders no participating media, so it is path tracing.

@@ -49,12 +49,18 @@ class BxDF {
 class BSDF {
  public:
   BSDF() = default;
-  BSDF(const Normal3& ns, const Vec3& dpdu, const BxDF* bxdf)
-      : frame_(Frame::from_xz(dpdu, ns)), bxdf_(bxdf) {}
+  BSDF(const Normal3& ns, const Vec3& dpdu, BxDF* bxdf)
+      : frame_(Frame::from_xz(dpdu, ns)), bxdf_(bxdf), flags_(bxdf->flags()) {}
   explicit operator bool() const { return bxdf_ != nullptr; }
-  unsigned flags() const { return bxdf_->flags(); }
+  // Kept from construction: every evaluation and sample asks, several times per bounce.
+  unsigned flags() const { return flags_; }
   bool is_specular_only() const {
-    return (flags() & kSpecular) && !(flags() & (kDiffuse | kGlossy));
+    return (flags_ & kSpecular) && !(flags_ & (kDiffuse | kGlossy));
+  }
+  // pbrt-v4's path regularisation: near-specular lobes become rougher (BxDF::regularize).
+  void regularize() {
+    bxdf_->regularize();
+    flags_ = bxdf_->flags();
   }
   Vec3 to_local(const Vec3& v) const { return frame_.to_local(v); }
   Vec3 from_local(const Vec3& v) const { return frame_.from_local(v); }
@@ -68,7 +74,8 @@ class BSDF {
 
  private:
   Frame frame_;
-  const BxDF* bxdf_ = nullptr;
+  BxDF* bxdf_ = nullptr;  // in the caller's ScratchBuffer
+  unsigned flags_ = 0;
 };
 
 }  // namespace entropic

@@ -20,6 +20,14 @@ class Material {
   // The BSDF at `si`; an empty BSDF for "interface" (the ray passes through unchanged).
   // `u` is a per-hit uniform value for stochastic choices (mix material).
   virtual BSDF bsdf(const SurfaceInteraction& si, float u, ScratchBuffer& scratch) const = 0;
+  // Whether bsdf() reads `u`: callers need not make one (a hash per hit) for other materials.
+  bool uses_choice() const { return uses_choice_; }
+
+ protected:
+  explicit Material(bool uses_choice = false) : uses_choice_(uses_choice) {}
+
+ private:
+  bool uses_choice_;
 };
 
 struct MaterialContext {

@@ -10,7 +10,10 @@ class MixMaterial final : public Material {
  public:
   MixMaterial(std::shared_ptr<const Material> first, std::shared_ptr<const Material> second,
               std::shared_ptr<const Texture> amount)
-      : first_(std::move(first)), second_(std::move(second)), amount_(std::move(amount)) {}
+      : Material(true),
+        first_(std::move(first)),
+        second_(std::move(second)),
+        amount_(std::move(amount)) {}
 
   BSDF bsdf(const SurfaceInteraction& si, float u, ScratchBuffer& scratch) const override {
     float amount = amount_->evaluate_float(texture_eval_context(si));
