@@ -1,27 +1,14 @@
-// Helpers shared by the criteria tests: samples, parameters and creation through the registry.
+// Helpers shared by the criteria tests: samples and creation through the registry.
 #pragma once
 
 #include <memory>
 #include <string>
 #include <vector>
 
+#include "core/test_params.h"
 #include "criteria/criterion.h"
 
 namespace entropic::testing {
-
-inline FileLoc test_loc(int line) {
-  return FileLoc{source_file("s.pbrt"), line, 5};
-}
-
-inline Parameter float_param(const std::string& name, float v, int line = 1) {
-  return Parameter{ParamType::Float, name, {double(v)}, {}, {}, test_loc(line)};
-}
-inline Parameter string_param(const std::string& name, const std::string& v, int line = 1) {
-  return Parameter{ParamType::String, name, {}, {v}, {}, test_loc(line)};
-}
-inline Parameter bool_param(const std::string& name, bool v, int line = 1) {
-  return Parameter{ParamType::Bool, name, {}, {}, {v}, test_loc(line)};
-}
 
 inline std::shared_ptr<const Criterion> make_criterion(const std::string& name,
                                                        std::vector<Parameter> params = {}) {
@@ -41,7 +28,7 @@ inline std::string creation_error(const std::string& name, std::vector<Parameter
 
 // A hit at depth 1 with geometry factor 1 and colour `c`.
 inline CriterionSample hit(RGB c, float geometry = 1, float depth = 1) {
-  return CriterionSample{c, geometry, depth, {}};
+  return CriterionSample{c, geometry, depth};
 }
 // Grey samples (equal channels) of the given values.
 inline std::vector<CriterionSample> grey(const std::vector<float>& values) {

@@ -69,7 +69,7 @@ TEST(EntropyContrast, GeometryMixEq423) {
   EXPECT_NEAR(mix({string_param("geometry", "logdiff")}, g), 0.1, 1e-7);
   EXPECT_NEAR(mix({string_param("geometry", "logdiff"), float_param("logclamp", 3)}, g), 0.2, 1e-7);
   // A ray that misses has g = 0: binary geometry contrast 1.
-  g[2] = CriterionSample{RGB(1), 0, kInfinity, {}};
+  g[2] = CriterionSample{RGB(1), 0, kInfinity};
   EXPECT_NEAR(mix({string_param("geometry", "binary")}, g), 0.1, 1e-7);
 }
 

@@ -21,9 +21,6 @@ struct CriterionSample {
   float geometry = 0;
   // First-hit distance (eq. 2.14); +infinity when the ray missed everything.
   float depth = kInfinity;
-  // Where the sample lies in its node, in [0,1)^2. Criteria do not read it; the tree scheme
-  // uses it to hand a node's samples to the quadrant that contains them.
-  Point2 position;
 
   bool missed() const { return depth == kInfinity; }
 };

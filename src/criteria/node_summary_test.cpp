@@ -52,7 +52,7 @@ TEST(NodeSummary, GeometryAndDepthAreCheckedOnlyWhenRead) {
 TEST(NodeSummary, MissesHaveZeroGeometryAndNoDepth) {
   NodeSummary s(kGeometryStats | kDepthRange);
   s.add(hit(RGB(1), 0.5f, 2));
-  s.add(CriterionSample{RGB(1), kNaN, kInfinity, {}});  // a miss: its geometry is ignored
+  s.add(CriterionSample{RGB(1), kNaN, kInfinity});  // a miss: its geometry is ignored
   s.add(hit(RGB(1), 0.25f, 4));
   EXPECT_EQ(s.dropped(), 0);
   EXPECT_EQ(s.geometry().count, 3);

@@ -37,7 +37,7 @@ TEST(PriorityValue, Figure413Variant) {
 TEST(PriorityValue, AMissIsInfinitelyFar) {
   // Flat colour, one hit and one miss: p_d = 1 - D_min / infinity = 1, p_v = 0.1.
   std::vector<CriterionSample> silhouette{hit(RGB(0.5f), 1, 3),
-                                          CriterionSample{RGB(0.5f), 0, kInfinity, {}}};
+                                          CriterionSample{RGB(0.5f), 0, kInfinity}};
   EXPECT_NEAR(evaluate(*make_criterion("pv"), silhouette), 0.1, 1e-6);
 }
 

@@ -50,9 +50,15 @@ struct TreeLeaf {
   float value;
 };
 
+// A sample's cell in the pixel's grid of 2^maxdepth x 2^maxdepth (maxdepth <= 8): bytes,
+// since a tree keeps every sample of its pixel.
+struct Cell {
+  uint8_t x, y;
+};
+
 struct PixelTree {
   std::vector<CriterionSample> samples;
-  std::vector<Point2i> cells;  // the grid cell of each sample, for quadrant membership
+  std::vector<Cell> cells;  // the grid cell of each sample, for quadrant membership
   std::vector<int> index;
   std::vector<TreeLeaf> leaves;
   void clear() {
@@ -328,7 +334,7 @@ void AdaptiveRenderer::fill_node(Worker& w, Point2i pixel, PixelTree& tree, Tree
     const int qx = leaf.x + (q & 1) * half, qy = leaf.y + (q >> 1) * half;
     int have = 0;
     for (int k = 0; k < reused_count; ++k) {
-      Point2i c = tree.cells[size_t(reused[k])];
+      Cell c = tree.cells[size_t(reused[k])];
       have += c.x >= qx && c.x < qx + half && c.y >= qy && c.y < qy + half;
     }
     for (int k = have; k < per_quadrant; ++k, ++traced) {
@@ -336,10 +342,9 @@ void AdaptiveRenderer::fill_node(Worker& w, Point2i pixel, PixelTree& tree, Tree
       sampler.start_pixel_sample(pixel, index);
       Point2 u = sampler.get_pixel_2d();
       Point2 p(qx + u.x * half, qy + u.y * half);  // in cells
-      CriterionSample cs = shade(w, Point2(pixel.x + p.x / grid, pixel.y + p.y / grid));
-      cs.position = Point2(p.x / grid, p.y / grid);
-      tree.samples.push_back(cs);
-      tree.cells.push_back({std::min(int(p.x), qx + half - 1), std::min(int(p.y), qy + half - 1)});
+      tree.samples.push_back(shade(w, Point2(pixel.x + p.x / grid, pixel.y + p.y / grid)));
+      tree.cells.push_back({uint8_t(std::min(int(p.x), qx + half - 1)),
+                            uint8_t(std::min(int(p.y), qy + half - 1))});
       tree.index.push_back(index);
     }
   }
@@ -366,7 +371,7 @@ void AdaptiveRenderer::split_leaf(Worker& w, Point2i pixel, PixelTree& tree, siz
     w.reused.clear();
     for (int k = 0; k < s_.node_samples; ++k) {
       int idx = tree.index[size_t(parent.first + k)];
-      Point2i c = tree.cells[size_t(idx)];
+      Cell c = tree.cells[size_t(idx)];
       if (c.x >= child.x && c.x < child.x + half && c.y >= child.y && c.y < child.y + half)
         w.reused.push_back(idx);
     }
