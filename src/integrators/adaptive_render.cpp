@@ -439,44 +439,63 @@ void AdaptiveRenderer::run_tree_budget() {
   const long long split_cost = 3LL * s_.node_samples;
   long long remaining = budget() - (long long)pixel_count_ * s_.node_samples;
   const size_t per_round = size_t(std::max(1, pixel_count_ / kRoundFraction));
-  // Highest value first, then image order: a total, thread-independent priority. A NaN value
-  // never asks for refinement under a threshold, so it comes last here.
+  // Highest value first, then image order: a total, thread-independent priority, so the
+  // chosen set does not depend on the candidates' order. A NaN value never asks for
+  // refinement under a threshold, so it comes last here.
   auto key = [](float v) { return std::isnan(v) ? -kInfinity : v; };
   auto higher = [&](const SplitCandidate& a, const SplitCandidate& b) {
     if (key(a.value) != key(b.value)) return key(a.value) > key(b.value);
     return a.pixel != b.pixel ? a.pixel < b.pixel : a.leaf < b.leaf;
   };
-  std::vector<SplitCandidate> chosen;
-  std::vector<int> round;  // where each pixel's splits start in `chosen`
+  // Every leaf above the deepest level, kept up to date after each round's splits (a scan of
+  // all trees per round would be serial work that grows with the image).
+  std::vector<SplitCandidate> candidates;
+  if (s_.max_depth > 1)
+    for (int i = 0; i < pixel_count_; ++i)
+      candidates.push_back({trees[size_t(i)].leaves[0].value, i, 0});
+  std::vector<int> round;  // where each pixel's splits start among the chosen candidates
+  std::vector<size_t> leaves_before;  // per pixel of the round: its leaf count before
   for (;;) {
-    chosen.clear();
-    for (int i = 0; i < pixel_count_; ++i) {
-      const std::vector<TreeLeaf>& leaves = trees[size_t(i)].leaves;
-      for (size_t l = 0; l < leaves.size(); ++l)
-        if (leaves[l].level < s_.max_depth) chosen.push_back({leaves[l].value, i, int(l)});
-    }
     // The nearest whole number of splits to the rest of the budget: the total ends within
     // 1.5 N_s^r samples of the target over the whole image (the rest may be -1.5 N_s^r).
     const long long wanted = std::llround(double(remaining) / double(split_cost));
-    if (wanted <= 0 || chosen.empty()) break;
-    const size_t k = std::min({chosen.size(), size_t(wanted), per_round});
-    std::nth_element(chosen.begin(), chosen.begin() + long(k), chosen.end(), higher);
-    chosen.resize(k);
+    if (wanted <= 0 || candidates.empty()) break;
+    const size_t k = std::min({candidates.size(), size_t(wanted), per_round});
+    std::nth_element(candidates.begin(), candidates.begin() + long(k), candidates.end(), higher);
     remaining -= (long long)k * split_cost;
     // By pixel, then leaf: each pixel splits its chosen leaves in a fixed order, so its sample
     // indices do not depend on the thread count. Splitting leaf l keeps every other leaf's
     // place (the first child replaces it, the others are appended).
-    std::sort(chosen.begin(), chosen.end(), [](const SplitCandidate& a, const SplitCandidate& b) {
-      return a.pixel != b.pixel ? a.pixel < b.pixel : a.leaf < b.leaf;
-    });
+    std::sort(candidates.begin(), candidates.begin() + long(k),
+              [](const SplitCandidate& a, const SplitCandidate& b) {
+                return a.pixel != b.pixel ? a.pixel < b.pixel : a.leaf < b.leaf;
+              });
     round.clear();
+    leaves_before.clear();
     for (size_t c = 0; c < k; ++c)
-      if (c == 0 || chosen[c].pixel != chosen[c - 1].pixel) round.push_back(int(c));
+      if (c == 0 || candidates[c].pixel != candidates[c - 1].pixel) {
+        round.push_back(int(c));
+        leaves_before.push_back(trees[size_t(candidates[c].pixel)].leaves.size());
+      }
     parallel(round, [&](Worker& w, int start) {
-      const int i = chosen[size_t(start)].pixel;
-      for (size_t c = size_t(start); c < k && chosen[c].pixel == i; ++c)
-        split_leaf(w, pixel_of(i), trees[size_t(i)], size_t(chosen[c].leaf));
+      const int i = candidates[size_t(start)].pixel;
+      for (size_t c = size_t(start); c < k && candidates[c].pixel == i; ++c)
+        split_leaf(w, pixel_of(i), trees[size_t(i)], size_t(candidates[c].leaf));
     });
+    // The split leaves now hold their first children; the other children were appended.
+    for (size_t r = 0; r < round.size(); ++r) {
+      const int i = candidates[size_t(round[r])].pixel;
+      const std::vector<TreeLeaf>& leaves = trees[size_t(i)].leaves;
+      for (size_t l = leaves_before[r]; l < leaves.size(); ++l)
+        if (leaves[l].level < s_.max_depth) candidates.push_back({leaves[l].value, i, int(l)});
+    }
+    for (size_t c = 0; c < k; ++c) {
+      SplitCandidate& split = candidates[c];
+      const TreeLeaf& first_child = trees[size_t(split.pixel)].leaves[size_t(split.leaf)];
+      split.value = first_child.value;
+      if (first_child.level >= s_.max_depth) split.pixel = -1;
+    }
+    std::erase_if(candidates, [](const SplitCandidate& c) { return c.pixel < 0; });
   }
   parallel(all, [&](Worker& w, int i) {
     finish_tree(w, i, trees[size_t(i)]);
