@@ -7,10 +7,6 @@
 namespace entropic {
 namespace {
 
-Parameter param(ParamType t, const std::string& name, std::vector<double> numbers, int line = 3) {
-  return make_number_param(t, name, std::move(numbers), test_file_loc("s.pbrt", line, 5));
-}
-
 std::shared_ptr<const Camera> make_camera(const std::string& name, std::vector<Parameter> params,
                                           Point2i resolution,
                                           const Transform& camera_to_world = Transform()) {
@@ -50,28 +46,28 @@ TEST(PerspectiveCamera, CentralRayFollowsLookAtAndRasterYGoesDown) {
 TEST(PerspectiveCamera, FovSpansTheShorterAxis) {
   float t = std::tan(radians(30));
   // Landscape: the vertical half-angle is fov / 2, the horizontal one atan(aspect tan).
-  auto wide = make_camera("perspective", {param(ParamType::Float, "fov", {60})}, {200, 100});
+  auto wide = make_camera("perspective", {number_param(ParamType::Float, "fov", {60})}, {200, 100});
   Vec3 forward(0, 0, 1);
   EXPECT_NEAR(angle_degrees(ray_at(*wide, {100, 0}).d, forward), 30, 1e-3);
   EXPECT_NEAR(angle_degrees(ray_at(*wide, {0, 50}).d, forward), degrees(std::atan(2 * t)), 1e-3);
   EXPECT_NEAR(angle_degrees(ray_at(*wide, {0, 0}).d, forward),
               degrees(std::atan(t * std::sqrt(5.0f))), 1e-3);
   // Portrait: the horizontal half-angle is fov / 2.
-  auto tall = make_camera("perspective", {param(ParamType::Float, "fov", {60})}, {100, 200});
+  auto tall = make_camera("perspective", {number_param(ParamType::Float, "fov", {60})}, {100, 200});
   EXPECT_NEAR(angle_degrees(ray_at(*tall, {0, 100}).d, forward), 30, 1e-3);
   EXPECT_NEAR(angle_degrees(ray_at(*tall, {50, 0}).d, forward), degrees(std::atan(2 * t)), 1e-3);
 }
 
 TEST(PerspectiveCamera, ScreenWindowAndFrameAspectRatio) {
-  auto camera = make_camera("perspective",
-                            {param(ParamType::Float, "screenwindow", {-0.5, 0.5, -0.25, 0.25})},
-                            {100, 100});
+  auto camera = make_camera(
+      "perspective", {number_param(ParamType::Float, "screenwindow", {-0.5, 0.5, -0.25, 0.25})},
+      {100, 100});
   expect_vec_near(ray_at(*camera, {0, 0}).d, normalize(Vec3(-0.5f, 0.25f, 1)));
   expect_vec_near(ray_at(*camera, {100, 100}).d, normalize(Vec3(0.5f, -0.25f, 1)));
   expect_vec_near(ray_at(*camera, {75, 50}).d, normalize(Vec3(0.25f, 0, 1)));
 
-  auto framed = make_camera("perspective", {param(ParamType::Float, "frameaspectratio", {2})},
-                            {100, 100});
+  auto framed = make_camera("perspective",
+                            {number_param(ParamType::Float, "frameaspectratio", {2})}, {100, 100});
   expect_vec_near(ray_at(*framed, {0, 0}).d, normalize(Vec3(-2, 1, 1)));
 }
 
@@ -84,8 +80,8 @@ TEST(PerspectiveCamera, DirectionsStayUnitUnderScaledTransforms) {
 
 TEST(PerspectiveCamera, ThinLensRaysConvergeOnThePlaneOfFocus) {
   auto camera = make_camera("perspective",
-                            {param(ParamType::Float, "lensradius", {0.5}),
-                             param(ParamType::Float, "focaldistance", {4})},
+                            {number_param(ParamType::Float, "lensradius", {0.5}),
+                             number_param(ParamType::Float, "focaldistance", {4})},
                             {100, 100}, Transform::translate({0, 0, -1}));
   Point2 raster(20, 70);
   Ray pinhole = ray_at(*camera, raster);  // through the lens centre
@@ -105,7 +101,7 @@ TEST(PerspectiveCamera, ThinLensRaysConvergeOnThePlaneOfFocus) {
 TEST(PerspectiveCamera, RejectsFovOutsideTheOpenInterval) {
   for (double fov : {0.0, 180.0, -5.0}) {
     try {
-      make_camera("perspective", {param(ParamType::Float, "fov", {fov}, 7)}, {10, 10});
+      make_camera("perspective", {number_param(ParamType::Float, "fov", {fov}, 7)}, {10, 10});
       FAIL() << fov;
     } catch (const SceneError& e) {
       EXPECT_EQ(std::string(e.what()),
@@ -117,23 +113,24 @@ TEST(PerspectiveCamera, RejectsFovOutsideTheOpenInterval) {
 
 TEST(PerspectiveCamera, RejectsMalformedScreenWindowAndLens) {
   try {
-    make_camera("perspective", {param(ParamType::Float, "screenwindow", {-1, 1, -1}, 4)},
+    make_camera("perspective", {number_param(ParamType::Float, "screenwindow", {-1, 1, -1}, 4)},
                 {10, 10});
     FAIL();
   } catch (const SceneError& e) {
     EXPECT_STREQ(e.what(),
                  "s.pbrt:4:5: error: 'screenwindow' needs 4 values (xmin xmax ymin ymax), got 3");
   }
-  EXPECT_THROW(make_camera("perspective", {param(ParamType::Float, "lensradius", {-1})}, {10, 10}),
-               SceneError);
   EXPECT_THROW(
-      make_camera("orthographic", {param(ParamType::Float, "focaldistance", {0})}, {10, 10}),
+      make_camera("perspective", {number_param(ParamType::Float, "lensradius", {-1})}, {10, 10}),
+      SceneError);
+  EXPECT_THROW(
+      make_camera("orthographic", {number_param(ParamType::Float, "focaldistance", {0})}, {10, 10}),
       SceneError);
 }
 
 TEST(PerspectiveCamera, ShutterTimesAreAcceptedWithAWarning) {
   testing::internal::CaptureStderr();
-  make_camera("perspective", {param(ParamType::Float, "shutterclose", {0.5}, 9)}, {10, 10});
+  make_camera("perspective", {number_param(ParamType::Float, "shutterclose", {0.5}, 9)}, {10, 10});
   std::string err = testing::internal::GetCapturedStderr();
   EXPECT_NE(err.find("s.pbrt:9:5: warning: 'shutterclose' is ignored: entropic renders no motion "
                      "blur"),
@@ -154,9 +151,9 @@ TEST(OrthographicCamera, RaysAreParallelAndSpanTheScreenWindow) {
 
 TEST(OrthographicCamera, ThinLensRaysConvergeOnThePlaneOfFocus) {
   auto camera = make_camera("orthographic",
-                            {param(ParamType::Float, "lensradius", {0.25}),
-                             param(ParamType::Float, "focaldistance", {2}),
-                             param(ParamType::Float, "screenwindow", {-3, 3, -3, 3})},
+                            {number_param(ParamType::Float, "lensradius", {0.25}),
+                             number_param(ParamType::Float, "focaldistance", {2}),
+                             number_param(ParamType::Float, "screenwindow", {-3, 3, -3, 3})},
                             {60, 60});
   Point3 focus(-2, 1, 2);  // raster (10, 20) maps to screen (-2, 1)
   for (Point2 u : {Point2(0.1f, 0.2f), Point2(0.9f, 0.4f), Point2(0.5f, 0.5f)}) {

@@ -4,20 +4,15 @@
 #include "core/param_dict.h"
 #include "core/registry.h"
 #include "core/sampling.h"
+#include "core/test_params.h"
 #include "core/transform.h"
 
 namespace entropic {
 namespace {
 
-Parameter make_param(ParamType t, const std::string& name, std::vector<double> numbers, int line) {
-  Parameter p{t, name, std::move(numbers), {}, {}, {}};
-  p.loc = FileLoc{source_file("s.pbrt"), line, 5};
-  return p;
-}
-
 TEST(ParamDict, TypedLookupAndDefaults) {
-  ParamDict d({make_param(ParamType::Float, "radius", {2.5}, 3),
-               make_param(ParamType::Integer, "n", {7}, 4)});
+  ParamDict d({number_param(ParamType::Float, "radius", {2.5}, 3),
+               number_param(ParamType::Integer, "n", {7}, 4)});
   EXPECT_FLOAT_EQ(d.get_float("radius", 1), 2.5f);
   EXPECT_EQ(d.get_int("n", 1), 7);
   EXPECT_EQ(d.get_int("missing", 42), 42);
@@ -25,7 +20,7 @@ TEST(ParamDict, TypedLookupAndDefaults) {
 }
 
 TEST(ParamDict, WrongTypeReportsLocation) {
-  ParamDict d({make_param(ParamType::Float, "pixelsamples", {16}, 9)});
+  ParamDict d({number_param(ParamType::Float, "pixelsamples", {16}, 9)});
   try {
     d.get_int("pixelsamples", 1);
     FAIL();
@@ -37,7 +32,7 @@ TEST(ParamDict, WrongTypeReportsLocation) {
 
 TEST(ParamDict, UnusedParameterListsValidNames) {
   PluginInfo info{"sampler", "halton", "", {{"pixelsamples", "integer", "16", ""}}};
-  ParamDict d({make_param(ParamType::Integer, "pixelsampels", {16}, 2)});
+  ParamDict d({number_param(ParamType::Integer, "pixelsampels", {16}, 2)});
   d.bind_schema(&info);
   try {
     d.report_unused();
@@ -60,9 +55,9 @@ TEST(ParamDict, SchemaCatchesUndeclaredLookupsAndDefaultDrift) {
 
 TEST(ParamDict, TakeUndeclaredForwardsTheRest) {
   PluginInfo info{"sampler", "adaptive", "", {{"scheme", "string", "batch", ""}}};
-  ParamDict d({make_param(ParamType::Float, "epsilon", {0.5}, 2),
-               make_param(ParamType::Integer, "maxspp", {64}, 3),
-               make_param(ParamType::Float, "delta", {0.9}, 4)},
+  ParamDict d({number_param(ParamType::Float, "epsilon", {0.5}, 2),
+               number_param(ParamType::Integer, "maxspp", {64}, 3),
+               number_param(ParamType::Float, "delta", {0.9}, 4)},
               FileLoc{source_file("s.pbrt"), 1, 1});
   EXPECT_THROW(d.take_undeclared(), std::logic_error);  // no schema bound
   info.params.push_back({"maxspp", "integer", "512", ""});

@@ -9,11 +9,7 @@
 namespace entropic {
 namespace {
 
-using testing::evaluate;
-using testing::grey;
-using testing::hit;
-using testing::make_criterion;
-using testing::string_param;
+using namespace testing;
 
 // R {1, 3} (C = 0.5, mean 2), G flat, B {0.01, 0.03} (C = 0.5, mean 0.02).
 const std::vector<CriterionSample> kSamples{hit(RGB(1, 1, 0.01f)), hit(RGB(3, 1, 0.03f))};

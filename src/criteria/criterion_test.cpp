@@ -13,10 +13,7 @@
 namespace entropic {
 namespace {
 
-using testing::evaluate;
-using testing::grey;
-using testing::hit;
-using testing::make_criterion;
+using namespace testing;
 
 const std::vector<std::string> kAll{"cc",      "ic", "ct",      "pv", "ec",     "kl",
                                     "kl-sqrt", "cs", "cs-sqrt", "hl", "hl-sqrt"};
@@ -76,7 +73,6 @@ TEST_P(EveryCriterion, RefinesAContrastyNodeInEveryScheme) {
 }
 
 TEST_P(EveryCriterion, RejectsABadEpsilon) {
-  using testing::float_param;
   EXPECT_EQ(testing::creation_error(GetParam(), {float_param("epsilon", 0, 4)}),
             "s.pbrt:4:5: error: epsilon must be positive and finite, got 0");
   EXPECT_EQ(testing::creation_error(GetParam(), {float_param("epsilon", -1, 4)}),
@@ -91,12 +87,12 @@ INSTANTIATE_TEST_SUITE_P(Criteria, EveryCriterion, ::testing::ValuesIn(kAll), []
 });
 
 TEST(CriterionParams, UnknownParameterAndChoice) {
-  EXPECT_EQ(testing::creation_error("kl", {testing::float_param("alpha", 0.1f, 2)}),
+  EXPECT_EQ(testing::creation_error("kl", {float_param("alpha", 0.1f, 2)}),
             "s.pbrt:2:5: error: unknown parameter 'alpha' for criterion 'kl'; valid "
             "parameters: \"float epsilon\"");
-  EXPECT_EQ(testing::creation_error("cc", {testing::string_param("channels", "xyz", 3)}),
+  EXPECT_EQ(testing::creation_error("cc", {string_param("channels", "xyz", 3)}),
             "s.pbrt:3:5: error: unknown channels 'xyz'; valid values: rgb, luminance");
-  EXPECT_EQ(testing::creation_error("ec", {testing::string_param("weights", "equal", 3)}),
+  EXPECT_EQ(testing::creation_error("ec", {string_param("weights", "equal", 3)}),
             "s.pbrt:3:5: error: unknown weights 'equal'; valid values: perceptual, mitchell");
 }
 

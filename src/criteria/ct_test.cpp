@@ -10,11 +10,7 @@
 namespace entropic {
 namespace {
 
-using testing::evaluate;
-using testing::float_param;
-using testing::grey;
-using testing::make_criterion;
-using testing::string_param;
+using namespace testing;
 
 // n grey samples, half 0 and half 1: s^2 = n (1/4) / (n - 1), and s / sqrt(n) = 1/(2 sqrt(n-1)).
 std::vector<CriterionSample> halves(int n) {
@@ -71,7 +67,6 @@ TEST(ConfidenceTest, LuminanceOrEveryChannel) {
 }
 
 TEST(ConfidenceTest, ParameterErrors) {
-  using testing::creation_error;
   EXPECT_EQ(creation_error("ct", {float_param("alpha", 1.5f, 3)}),
             "s.pbrt:3:5: error: alpha must be in (0, 1), got 1.5");
   EXPECT_EQ(creation_error("ct", {float_param("alpha", 0, 3)}),

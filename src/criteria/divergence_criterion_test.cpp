@@ -10,10 +10,7 @@
 namespace entropic {
 namespace {
 
-using testing::evaluate;
-using testing::grey;
-using testing::hit;
-using testing::make_criterion;
+using namespace testing;
 
 TEST(DivergenceCriteria, BlackThroughBright) {
   // {0 x 7, 10}: mean(Y) = 1.25, n = 8; D_KL = log2 8 = 3, D_chi2 = 7, D_h2 = 1 - 1/sqrt 8.

@@ -8,13 +8,7 @@
 namespace entropic {
 namespace {
 
-using testing::bool_param;
-using testing::evaluate;
-using testing::float_param;
-using testing::grey;
-using testing::hit;
-using testing::make_criterion;
-using testing::string_param;
+using namespace testing;
 
 // Grey {1, 1, 2}: every channel has C^c = 1 - 1.5 / log2 3 = 0.053605 and mean 4/3, and the
 // binary contrast 1 - H_b(1/3) = 0.081704.
@@ -74,7 +68,6 @@ TEST(EntropyContrast, GeometryMixEq423) {
 }
 
 TEST(EntropyContrast, ParameterErrors) {
-  using testing::creation_error;
   EXPECT_EQ(creation_error("ec", {string_param("geometry", "binary", 2)}),
             "s.pbrt:2:5: error: parameter 'geometry' is not used by criterion 'ec' with these "
             "settings");

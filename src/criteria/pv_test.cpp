@@ -8,12 +8,7 @@
 namespace entropic {
 namespace {
 
-using testing::bool_param;
-using testing::evaluate;
-using testing::float_param;
-using testing::hit;
-using testing::make_criterion;
-using testing::string_param;
+using namespace testing;
 
 // C(R) = C(B) = 0.5 (R {1, 3}, B {0.01, 0.03}), G flat; depths {1, 4}: p_d = 0.75.
 const std::vector<CriterionSample> kSamples{hit(RGB(1, 1, 0.01f), 1, 1),

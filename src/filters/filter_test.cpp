@@ -6,20 +6,15 @@
 #include <vector>
 
 #include "core/rng.h"
+#include "core/test_params.h"
 #include "filters/filter_sampler.h"
 
 namespace entropic {
 namespace {
 
-FileLoc loc(int line) { return FileLoc{source_file("f.pbrt"), line, 3}; }
-
-Parameter float_param(const std::string& name, float v, int line = 1) {
-  return Parameter{ParamType::Float, name, {double(v)}, {}, {}, loc(line)};
-}
-
 std::shared_ptr<const Filter> make(const std::string& name, std::vector<Parameter> params = {}) {
-  return filter_registry().create(name, ParamDict(std::move(params), loc(1)), FilterContext{},
-                                  loc(1));
+  return filter_registry().create(name, ParamDict(std::move(params), test_loc(1)), FilterContext{},
+                                  test_loc(1));
 }
 
 // 2D integral of `f` over the filter's support by the midpoint rule on n x n cells.
@@ -225,15 +220,15 @@ TEST(FilterErrors, NonPositiveParametersAreReported) {
     return "";
   };
   EXPECT_EQ(error("box", {float_param("xradius", -1, 7)}),
-            "f.pbrt:7:3: error: xradius must be positive, got -1");
+            "s.pbrt:7:5: error: xradius must be positive, got -1");
   EXPECT_EQ(error("mitchell", {float_param("yradius", 0, 2)}),
-            "f.pbrt:2:3: error: yradius must be positive, got 0");
+            "s.pbrt:2:5: error: yradius must be positive, got 0");
   EXPECT_EQ(error("gaussian", {float_param("sigma", -0.5f, 4)}),
-            "f.pbrt:4:3: error: sigma must be positive, got -0.5");
+            "s.pbrt:4:5: error: sigma must be positive, got -0.5");
   EXPECT_EQ(error("sinc", {float_param("tau", 0, 5)}),
-            "f.pbrt:5:3: error: tau must be positive, got 0");
+            "s.pbrt:5:5: error: tau must be positive, got 0");
   EXPECT_EQ(error("triangle", {float_param("radius", 2, 3)}),
-            "f.pbrt:3:3: error: unknown parameter 'radius' for filter 'triangle'; valid "
+            "s.pbrt:3:5: error: unknown parameter 'radius' for filter 'triangle'; valid "
             "parameters: \"float xradius\", \"float yradius\"");
 }
 

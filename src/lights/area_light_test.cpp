@@ -7,9 +7,6 @@
 namespace entropic {
 namespace {
 
-using test::bool_param;
-using test::param;
-
 // Parallelograms corner + s e1 + t e2, one per primitive, with the normal cross(e1, e2): a
 // Geometry independent of the shapes module's plugins, sampled uniformly by area.
 class TestQuads final : public Geometry {
@@ -91,7 +88,7 @@ LightSampleContext at(const Point3& p, const Normal3& n = {}) { return {p, n, n}
 
 TEST(DiffuseAreaLight, SampledDirectionsFollowPdfLi) {
   auto quad = ceiling();
-  auto light = make_area_light(quad, 0, {param(ParamType::RGB, "L", {1, 2, 3})});
+  auto light = make_area_light(quad, 0, {number_param(ParamType::RGB, "L", {1, 2, 3})});
   LightSampleContext ctx = at({0.3f, -0.2f, -0.5f});
   auto hit_pdf = [&](const Vec3& w) {
     Ray ray{ctx.p, w};
@@ -117,7 +114,7 @@ TEST(DiffuseAreaLight, SampledDirectionsFollowPdfLi) {
 TEST(DiffuseAreaLight, EstimatesTheAnalyticIrradianceBelowASquare) {
   // A unit-radiance 2x2 square at height 1 above the point: four corner rectangles of the
   // differential-area-to-parallel-rectangle form factor give E = 4 atan(1/sqrt 2) / sqrt 2.
-  auto light = make_area_light(ceiling(), 0, {param(ParamType::Float, "scale", {3})});
+  auto light = make_area_light(ceiling(), 0, {number_param(ParamType::Float, "scale", {3})});
   LightSampleContext ctx = at({0, 0, 0}, {0, 0, 1});
   PCG32 rng(1, 2);
   double sum = 0;
@@ -152,8 +149,8 @@ TEST(DiffuseAreaLight, EmitsOnTheNormalSideUnlessTwoSided) {
 TEST(DiffuseAreaLight, PowerIsSharedByAllPrimitivesOfTheShape) {
   auto quads = std::make_shared<TestQuads>(std::vector<TestQuads::Quad>{
       {{0, 0, 0}, {2, 0, 0}, {0, 2, 0}}, {{5, 0, 0}, {1, 0, 0}, {0, 1, 0}}});
-  std::vector<Parameter> params = {param(ParamType::RGB, "L", {1, 1, 2}),
-                                   param(ParamType::Float, "power", {50}),
+  std::vector<Parameter> params = {number_param(ParamType::RGB, "L", {1, 1, 2}),
+                                   number_param(ParamType::Float, "power", {50}),
                                    bool_param("twosided", true)};
   auto big = make_area_light(quads, 0, params);
   auto small = make_area_light(quads, 1, params);

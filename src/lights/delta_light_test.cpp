@@ -7,8 +7,6 @@
 namespace entropic {
 namespace {
 
-using test::param;
-
 std::shared_ptr<Light> make_light(const std::string& name, std::vector<Parameter> params,
                                   const Transform& light_to_world = Transform()) {
   ParamDict dict(std::move(params));
@@ -29,9 +27,9 @@ LightSampleContext at(const Point3& p, const Normal3& n = {}) { return {p, n, n}
 
 TEST(PointLight, IrradianceFallsWithTheSquaredDistance) {
   auto light = make_light("point",
-                          {param(ParamType::RGB, "I", {2, 4, 8}),
-                           param(ParamType::Float, "scale", {0.5}),
-                           param(ParamType::Point3, "from", {1, 0, 0})},
+                          {number_param(ParamType::RGB, "I", {2, 4, 8}),
+                           number_param(ParamType::Float, "scale", {0.5}),
+                           number_param(ParamType::Point3, "from", {1, 0, 0})},
                           Transform::translate({0, 1, 0}));
   EXPECT_TRUE(light->is_delta());
   auto ls = light->sample_li(at({1, 1, 3}), {0.3f, 0.7f});
@@ -45,8 +43,8 @@ TEST(PointLight, IrradianceFallsWithTheSquaredDistance) {
 }
 
 TEST(PointLight, PowerSetsTheEmittedLuminousPower) {
-  auto light = make_light("point", {param(ParamType::RGB, "I", {1, 2, 3}),
-                                    param(ParamType::Float, "power", {100})});
+  auto light = make_light("point", {number_param(ParamType::RGB, "I", {1, 2, 3}),
+                                    number_param(ParamType::Float, "power", {100})});
   EXPECT_NEAR(light->phi().luminance(), 100, 1e-3);
   // The colour is kept: only its magnitude changes.
   RGB phi = light->phi();
@@ -54,7 +52,7 @@ TEST(PointLight, PowerSetsTheEmittedLuminousPower) {
 }
 
 TEST(PointLight, BlackbodyIsNormalisedToUnitLuminanceAsInPbrt) {
-  auto light = make_light("point", {param(ParamType::Blackbody, "I", {3000})});
+  auto light = make_light("point", {number_param(ParamType::Blackbody, "I", {3000})});
   RGB expected = blackbody_rgb(3000);
   expected = expected / expected.luminance();
   expect_rgb_near(light->phi() / (4 * kPi), expected);
@@ -62,11 +60,11 @@ TEST(PointLight, BlackbodyIsNormalisedToUnitLuminanceAsInPbrt) {
 
 TEST(SpotLight, SmoothstepFalloffBetweenConeDeltaAndConeAngle) {
   // Pointing down -z from (0, 0, 1).
-  auto light = make_light("spot", {param(ParamType::RGB, "I", {4, 4, 4}),
-                                   param(ParamType::Point3, "from", {0, 0, 1}),
-                                   param(ParamType::Point3, "to", {0, 0, 0}),
-                                   param(ParamType::Float, "coneangle", {30}),
-                                   param(ParamType::Float, "conedelta", {10})});
+  auto light = make_light("spot", {number_param(ParamType::RGB, "I", {4, 4, 4}),
+                                   number_param(ParamType::Point3, "from", {0, 0, 1}),
+                                   number_param(ParamType::Point3, "to", {0, 0, 0}),
+                                   number_param(ParamType::Float, "coneangle", {30}),
+                                   number_param(ParamType::Float, "conedelta", {10})});
   auto centre = light->sample_li(at({0, 0, -1}), {});
   ASSERT_TRUE(centre);
   expect_rgb_near(centre->L, RGB(1));  // 4 / 2^2
@@ -90,9 +88,9 @@ TEST(SpotLight, SmoothstepFalloffBetweenConeDeltaAndConeAngle) {
 }
 
 TEST(SpotLight, PowerAndPhiIntegrateTheFalloff) {
-  auto light = make_light("spot", {param(ParamType::Float, "power", {10}),
-                                   param(ParamType::Float, "coneangle", {40}),
-                                   param(ParamType::Float, "conedelta", {20})});
+  auto light = make_light("spot", {number_param(ParamType::Float, "power", {10}),
+                                   number_param(ParamType::Float, "coneangle", {40}),
+                                   number_param(ParamType::Float, "conedelta", {20})});
   EXPECT_NEAR(light->phi().luminance(), 10, 1e-4);
   // Check phi by integrating the intensity over directions: I(theta) on a unit sphere.
   double sum = 0;
@@ -108,7 +106,7 @@ TEST(SpotLight, PowerAndPhiIntegrateTheFalloff) {
 
 TEST(SpotLight, RejectsConeDeltaWiderThanTheCone) {
   try {
-    make_light("spot", {param(ParamType::Float, "conedelta", {40}, 6)});
+    make_light("spot", {number_param(ParamType::Float, "conedelta", {40}, 6)});
     FAIL();
   } catch (const SceneError& e) {
     EXPECT_STREQ(e.what(), "s.pbrt:6:5: error: 'conedelta' must be in [0, coneangle]");
@@ -116,10 +114,10 @@ TEST(SpotLight, RejectsConeDeltaWiderThanTheCone) {
 }
 
 TEST(DistantLight, IrradianceFollowsTheCosineLaw) {
-  auto light = make_light("distant", {param(ParamType::RGB, "L", {1, 2, 3}),
-                                      param(ParamType::Float, "scale", {2}),
-                                      param(ParamType::Point3, "from", {0, 0, 1}),
-                                      param(ParamType::Point3, "to", {0, 0, 0})},
+  auto light = make_light("distant", {number_param(ParamType::RGB, "L", {1, 2, 3}),
+                                      number_param(ParamType::Float, "scale", {2}),
+                                      number_param(ParamType::Point3, "from", {0, 0, 1}),
+                                      number_param(ParamType::Point3, "to", {0, 0, 0})},
                           Transform::rotate(90, {1, 0, 0}));  // +z turns to -y
   Bounds3 scene;
   scene.expand(Point3(-1, -1, -1));
@@ -137,8 +135,8 @@ TEST(DistantLight, IrradianceFollowsTheCosineLaw) {
 }
 
 TEST(DistantLight, IlluminanceSetsTheIrradianceOnAFacingSurface) {
-  auto light = make_light("distant", {param(ParamType::Blackbody, "L", {5000}),
-                                      param(ParamType::Float, "illuminance", {7})});
+  auto light = make_light("distant", {number_param(ParamType::Blackbody, "L", {5000}),
+                                      number_param(ParamType::Float, "illuminance", {7})});
   auto ls = light->sample_li(at({0, 0, 0}), {});
   ASSERT_TRUE(ls);
   EXPECT_NEAR(ls->L.luminance(), 7, 1e-4);

@@ -8,9 +8,6 @@
 namespace entropic {
 namespace {
 
-using test::param;
-using test::string_param;
-
 std::shared_ptr<Light> make_light(std::vector<Parameter> params, const Transform& t = {},
                                   const std::string& dir = "") {
   ParamDict dict(std::move(params));
@@ -38,7 +35,7 @@ Image spot_image(int w, int h, int x0, int y0) {
 }
 
 TEST(UniformInfiniteLight, IrradianceOnASurfaceIsPiTimesL) {
-  auto light = make_light({param(ParamType::RGB, "L", {0.5, 1, 2})});
+  auto light = make_light({number_param(ParamType::RGB, "L", {0.5, 1, 2})});
   light->preprocess(unit_cube());
   LightSampleContext ctx = at({0.2f, 0.1f, 0}, normalize(Vec3(1, 2, 3)));
   PCG32 rng(5, 6);
@@ -71,7 +68,7 @@ TEST(UniformInfiniteLight, SampledDirectionsAreUniform) {
 }
 
 TEST(UniformInfiniteLight, IlluminanceSetsTheRadiance) {
-  auto light = make_light({param(ParamType::Float, "illuminance", {10})});
+  auto light = make_light({number_param(ParamType::Float, "illuminance", {10})});
   EXPECT_NEAR(light->Le(Ray{{0, 0, 0}, {0, 0, 1}}).luminance(), 10 / kPi, 1e-5);
 }
 
@@ -199,7 +196,7 @@ TEST(InfiniteLightPlugin, ReadsTheImageFileAndScalesToIlluminance) {
   std::filesystem::create_directories(dir);
   write_image(dir + "/env.exr", spot_image(16, 16, 3, 12));
   auto light = make_light({string_param("filename", "env.exr"),
-                           param(ParamType::Float, "illuminance", {3})},
+                           number_param(ParamType::Float, "illuminance", {3})},
                           Transform(), dir);
   ASSERT_EQ(light->type(), LightType::Infinite);
   // The whole upper-hemisphere irradiance, by importance sampling, has luminance 3.
@@ -226,7 +223,8 @@ TEST(InfiniteLightPlugin, ReadsTheImageFileAndScalesToIlluminance) {
 
 TEST(InfiniteLightPlugin, RejectsBothLAndFilename) {
   try {
-    make_light({param(ParamType::RGB, "L", {1, 1, 1}, 4), string_param("filename", "x.exr", 5)});
+    make_light({number_param(ParamType::RGB, "L", {1, 1, 1}, 4),
+                string_param("filename", "x.exr", 5)});
     FAIL();
   } catch (const SceneError& e) {
     EXPECT_STREQ(e.what(),

@@ -6,10 +6,8 @@
 namespace entropic {
 namespace {
 
-using test::param;
-
 std::shared_ptr<Light> point_light(float intensity) {
-  ParamDict dict({param(ParamType::RGB, "I", {intensity, intensity, intensity})});
+  ParamDict dict({number_param(ParamType::RGB, "I", {intensity, intensity, intensity})});
   return light_registry().create("point", dict, LightContext{}, {});
 }
 

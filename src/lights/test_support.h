@@ -1,37 +1,20 @@
-// Test support for the lights tests (included only by *_test.cpp): parameter construction and
-// Pearson's chi-square test of sampled directions against a solid-angle pdf.
+// Test support for the lights tests (included only by *_test.cpp): the parameter builders of
+// core/test_params.h and Pearson's chi-square test of sampled directions against a solid-angle
+// pdf.
 #pragma once
 
 #include <boost/math/special_functions/gamma.hpp>
 
 #include <algorithm>
-#include <memory>
 #include <numeric>
 #include <optional>
-#include <string>
 #include <vector>
 
 #include "core/math.h"
-#include "core/param_dict.h"
 #include "core/rng.h"
 #include "core/test_params.h"
 
 namespace entropic::test {
-
-inline FileLoc light_test_loc(int line) { return test_file_loc("s.pbrt", line, 5); }
-
-inline Parameter param(ParamType type, const std::string& name, std::vector<double> numbers,
-                       int line = 3) {
-  return make_number_param(type, name, std::move(numbers), light_test_loc(line));
-}
-
-inline Parameter string_param(const std::string& name, const std::string& value, int line = 3) {
-  return make_string_param(ParamType::String, name, {value}, light_test_loc(line));
-}
-
-inline Parameter bool_param(const std::string& name, bool value, int line = 3) {
-  return make_bool_param(name, value, light_test_loc(line));
-}
 
 struct DirectionTest {
   double p_value = 0;       // chance of a chi-square this large if the samples follow the pdf

@@ -10,16 +10,6 @@
 namespace entropic {
 namespace {
 
-FileLoc loc_at(int line) { return test_file_loc("m.pbrt", line, 3); }
-
-Parameter number_param(ParamType t, const std::string& name, std::vector<double> v, int line = 1) {
-  return make_number_param(t, name, std::move(v), loc_at(line));
-}
-Parameter string_param(ParamType t, const std::string& name, std::vector<std::string> v,
-                       int line = 1) {
-  return make_string_param(t, name, std::move(v), loc_at(line));
-}
-
 struct Fixture {
   NamedTextures textures;
   std::map<std::string, std::shared_ptr<const Material>> named;
@@ -34,8 +24,8 @@ struct Fixture {
     return c;
   }
   std::shared_ptr<const Material> make(const std::string& name, std::vector<Parameter> params) {
-    return material_registry().create(name, ParamDict(std::move(params), loc_at(1)), ctx(),
-                                      loc_at(1));
+    return material_registry().create(name, ParamDict(std::move(params), test_loc(1)), ctx(),
+                                      test_loc(1));
   }
 };
 
@@ -98,7 +88,7 @@ TEST(Material, ConductorDefaultsToCopperAndTakesReflectance) {
   EXPECT_EQ(error_of(f, "conductor",
                      {number_param(ParamType::RGB, "reflectance", {0.5, 0.5, 0.5}, 4),
                       number_param(ParamType::RGB, "eta", {1, 1, 1}, 5)}),
-            "m.pbrt:4:3: error: conductor takes either \"reflectance\" or \"eta\" and \"k\", "
+            "s.pbrt:4:5: error: conductor takes either \"reflectance\" or \"eta\" and \"k\", "
             "not both");
 }
 
@@ -128,7 +118,7 @@ TEST(Material, DielectricEtaAsFloatOrSpectrum) {
   EXPECT_EQ(aniso->bsdf(hit(), 0.5f, scratch).flags(),
             unsigned(kReflection | kTransmission | kGlossy));
   EXPECT_EQ(error_of(f, "dielectric", {number_param(ParamType::Float, "eta", {-1}, 7)}),
-            "m.pbrt:7:3: error: eta must be positive, not -1");
+            "s.pbrt:7:5: error: eta must be positive, not -1");
 }
 
 TEST(Material, UnusedAndUnknownParametersAreErrors) {
@@ -137,16 +127,16 @@ TEST(Material, UnusedAndUnknownParametersAreErrors) {
   EXPECT_EQ(error_of(f, "dielectric", {number_param(ParamType::Float, "uroughness", {0.1}),
                                        number_param(ParamType::Float, "vroughness", {0.3}),
                                        number_param(ParamType::Float, "roughness", {0.2}, 9)}),
-            "m.pbrt:9:3: error: parameter 'roughness' is not used by material 'dielectric' "
+            "s.pbrt:9:5: error: parameter 'roughness' is not used by material 'dielectric' "
             "with these settings");
   EXPECT_EQ(error_of(f, "diffuse", {string_param(ParamType::Texture, "normalmap", {"n"}, 3)}),
-            "m.pbrt:3:3: error: unknown parameter 'normalmap' for material 'diffuse'; valid "
+            "s.pbrt:3:5: error: unknown parameter 'normalmap' for material 'diffuse'; valid "
             "parameters: \"spectrum texture reflectance\"");
   EXPECT_EQ(error_of(f, "diffuse", {number_param(ParamType::Float, "reflectance", {0.5}, 2)}),
-            "m.pbrt:2:3: error: parameter 'reflectance' has type float; expected rgb, spectrum "
+            "s.pbrt:2:5: error: parameter 'reflectance' has type float; expected rgb, spectrum "
             "or blackbody");
   EXPECT_EQ(error_of(f, "diffuse", {string_param(ParamType::Texture, "reflectance", {"no"}, 6)}),
-            "m.pbrt:6:3: error: spectrum texture 'no' is not defined");
+            "s.pbrt:6:5: error: spectrum texture 'no' is not defined");
 }
 
 TEST(Material, CoatedDiffuseValidatesItsWalk) {
@@ -158,7 +148,7 @@ TEST(Material, CoatedDiffuseValidatesItsWalk) {
   EXPECT_EQ(bsdf.flags(), unsigned(kReflection | kDiffuse));
   EXPECT_GT(bsdf.f(Vec3(0, 0, 1), normalize(Vec3(1, 0, 1))).g, 0);
   EXPECT_EQ(error_of(f, "coateddiffuse", {number_param(ParamType::Integer, "maxdepth", {0}, 8)}),
-            "m.pbrt:8:3: error: maxdepth must be at least 1, not 0");
+            "s.pbrt:8:5: error: maxdepth must be at least 1, not 0");
 }
 
 TEST(Material, MixChoosesByAmountAndInterfaceHasNoBSDF) {
@@ -173,9 +163,9 @@ TEST(Material, MixChoosesByAmountAndInterfaceHasNoBSDF) {
   EXPECT_TRUE(mix->bsdf(hit(), 0.9f, scratch).flags() & kDiffuse);
   EXPECT_FALSE(f.make("interface", {})->bsdf(hit(), 0.5f, scratch));
   EXPECT_EQ(error_of(f, "mix", {string_param(ParamType::String, "materials", {"matte"}, 5)}),
-            "m.pbrt:5:3: error: mix needs \"string materials\" with two names, not 1");
+            "s.pbrt:5:5: error: mix needs \"string materials\" with two names, not 1");
   EXPECT_EQ(error_of(f, "mix", {string_param(ParamType::String, "materials", {"matte", "x"}, 5)}),
-            "m.pbrt:5:3: error: named material 'x' is not defined");
+            "s.pbrt:5:5: error: named material 'x' is not defined");
 }
 
 }  // namespace

@@ -13,9 +13,7 @@
 namespace entropic {
 namespace {
 
-using testing::int_param;
 using testing::make_sampler;
-using testing::string_param;
 
 TEST(Primes, FirstThousand) {
   std::span<const int> p = primes();

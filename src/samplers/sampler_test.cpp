@@ -12,9 +12,7 @@ namespace entropic {
 namespace {
 
 using testing::creation_error;
-using testing::int_param;
 using testing::make_sampler;
-using testing::string_param;
 
 struct Config {
   const char* name;

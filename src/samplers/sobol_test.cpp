@@ -13,9 +13,7 @@
 namespace entropic {
 namespace {
 
-using testing::int_param;
 using testing::make_sampler;
-using testing::string_param;
 
 const uint32_t* matrix(int dim) { return sobol_matrices() + size_t(dim) * kSobolMatrixColumns; }
 

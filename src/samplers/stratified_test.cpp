@@ -9,8 +9,6 @@
 namespace entropic {
 namespace {
 
-using testing::bool_param;
-using testing::int_param;
 using testing::make_sampler;
 
 // Every 2D dimension of a pixel's 12 samples (4 x 3 strata) visits each stratum exactly

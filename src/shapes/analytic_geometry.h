@@ -58,18 +58,9 @@ class AnalyticGeometry : public Geometry {
     double t = hit.t, window = 1e-6 * std::abs(t) + 1e-12;
     t = surface_.intersect(o, d, t - window, t + window).value_or(t);
     LocalPoint lp = surface_.point(o + d * t);
-    SurfaceInteraction si;
-    si.p = frame_.point_to_world(lp.p);
-    si.t = hit.t;
-    si.n = si.ns = frame_.normal_to_world(lp.n);
-    si.dpdu = frame_.vector_to_world(lp.dpdu);
-    if (!(length_squared(cross(si.dpdu, si.n)) > 0)) {  // at a pole of the parameterisation
-      Vec3 unused;
-      coordinate_system(si.n, &si.dpdu, &unused);
-    }
-    si.uv = lp.uv;
-    si.wo = -normalize(ray.d);
-    return si;
+    Normal3 n = frame_.normal_to_world(lp.n);
+    return surface_interaction(ray, hit.t, frame_.point_to_world(lp.p), n, n,
+                               frame_.vector_to_world(lp.dpdu), lp.uv);
   }
 
   float area(int) const final { return area_; }

@@ -124,19 +124,7 @@ BilinearPatchGeometry::SurfacePoint BilinearPatchGeometry::evaluate(int prim, fl
 SurfaceInteraction BilinearPatchGeometry::interaction(int prim, const Ray& ray,
                                                       const PrimitiveHit& hit) const {
   SurfacePoint s = evaluate(prim, hit.u, hit.v);
-  SurfaceInteraction si;
-  si.p = s.p;
-  si.t = hit.t;
-  si.n = s.n;
-  si.ns = s.ns;
-  si.dpdu = s.dpdu;
-  if (!(length_squared(cross(si.dpdu, si.n)) > 0)) {
-    Vec3 unused;
-    coordinate_system(si.n, &si.dpdu, &unused);
-  }
-  si.uv = s.uv;
-  si.wo = -normalize(ray.d);
-  return si;
+  return surface_interaction(ray, hit.t, s.p, s.n, s.ns, s.dpdu, s.uv);
 }
 
 ShapeSample BilinearPatchGeometry::sample(int prim, Point2 u) const {
@@ -173,13 +161,7 @@ float BilinearPatchGeometry::pdf_area(int prim, const SurfaceInteraction& hit) c
 std::shared_ptr<BilinearPatchGeometry> make_bilinear_patch_geometry(BilinearMesh mesh,
                                                                     const ShapeContext& ctx) {
   const Transform& t = ctx.object_to_world;
-  if (!t.is_identity()) {
-    for (Point3& p : mesh.positions) p = t.point(p);
-    for (Normal3& n : mesh.normals) {
-      n = t.normal(n);
-      if (length_squared(n) > 0) n = normalize(n);
-    }
-  }
+  if (!t.is_identity()) transform_vertices(t, &mesh.positions, &mesh.normals);
   mesh.reverse_orientation = ctx.reverse_orientation;
   mesh.transform_swaps_handedness = t.swaps_handedness();
   return std::make_shared<BilinearPatchGeometry>(std::move(mesh));

@@ -5,9 +5,7 @@
 namespace entropic {
 namespace {
 
-using test::context;
-using test::make_shape;
-using test::number_param;
+using namespace test;
 
 Parameter P(std::vector<double> v) { return number_param(ParamType::Point3, "P", std::move(v)); }
 
@@ -67,10 +65,7 @@ TEST(BilinearPatch, AreaAndSamplingDensity) {
   for (int i = 0; i < samples; ++i) {
     ShapeSample s = g->sample(0, test::uniform2(rng));
     ASSERT_NEAR(s.p.z, s.p.x * s.p.y, 1e-6);
-    SurfaceInteraction si;
-    si.p = s.p;
-    si.n = s.n;
-    ASSERT_NEAR(g->pdf_area(0, si), s.pdf, 1e-4 * s.pdf);
+    ASSERT_NEAR(g->pdf_area(0, hit_at(s)), s.pdf, 1e-4 * s.pdf);
     mean_inv_pdf += 1 / s.pdf / samples;
   }
   EXPECT_NEAR(mean_inv_pdf, exact, 0.01 * exact);
@@ -79,7 +74,7 @@ TEST(BilinearPatch, AreaAndSamplingDensity) {
 TEST(BilinearPatch, IndexErrors) {
   Parameter idx = number_param(ParamType::Integer, "indices", {0, 1, 2}, 4);
   EXPECT_EQ(test::scene_error([&] { make_shape("bilinearmesh", {P(kSaddle), idx}); }),
-            "shapes.pbrt:4:7: error: \"indices\" has 3 values, which is not a multiple of 4");
+            "s.pbrt:4:5: error: \"indices\" has 3 values, which is not a multiple of 4");
 }
 
 }  // namespace

@@ -10,14 +10,7 @@ namespace {
 
 std::vector<std::shared_ptr<Geometry>> create_bilinear_mesh(const ParamDict& params,
                                                             const ShapeContext& ctx) {
-  BilinearMesh mesh;
-  mesh.positions = required_positions(params, "bilinearmesh");
-  size_t nv = mesh.positions.size();
-  mesh.indices = read_indices(params, "bilinearmesh", 4, nv);
-  mesh.normals = params.get_normals("N");
-  check_per_vertex(params, "N", mesh.normals.size(), nv);
-  mesh.uvs = params.get_point2s("uv");
-  check_per_vertex(params, "uv", mesh.uvs.size(), nv);
+  auto mesh = read_inline_mesh<BilinearMesh>(params, "bilinearmesh", 4);
   return {make_bilinear_patch_geometry(std::move(mesh), ctx)};
 }
 

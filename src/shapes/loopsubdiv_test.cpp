@@ -5,8 +5,7 @@
 namespace entropic {
 namespace {
 
-using test::make_shape;
-using test::number_param;
+using namespace test;
 
 // A regular octahedron, every face wound counter-clockwise seen from outside.
 std::vector<Parameter> octahedron(int levels) {
@@ -80,13 +79,13 @@ TEST(LoopSubdiv, OpenPlanarMeshStaysPlanarWithBoundary) {
 
 TEST(LoopSubdiv, Errors) {
   auto params = octahedron(-1);
-  params[0].loc = test::loc_at(3);
+  params[0].loc = test_loc(3);
   EXPECT_EQ(test::scene_error([&] { make_shape("loopsubdiv", params); }),
-            "shapes.pbrt:3:7: error: loopsubdiv \"levels\" must be in [0, 8], not -1");
+            "s.pbrt:3:5: error: loopsubdiv \"levels\" must be in [0, 8], not -1");
   EXPECT_EQ(test::scene_error([&] {
               make_shape("loopsubdiv", {number_param(ParamType::Point3, "P", {0, 0, 0, 1, 0, 0, 0, 1, 0})});
             }),
-            "shapes.pbrt:100:7: error: loopsubdiv needs \"integer indices\"");
+            "s.pbrt:100:5: error: loopsubdiv needs \"integer indices\"");
 }
 
 }  // namespace

@@ -140,15 +140,15 @@ TEST(PlyMeshShape, ResolvesAgainstTheSceneFolderAndReportsAtTheFilename) {
   write_file(temp_path("mesh.ply"), ascii_ply());
   ShapeContext ctx;
   ctx.search_directory = testing::TempDir();
-  auto g = test::make_shape("plymesh", {test::string_param("filename", "mesh.ply")}, ctx);
+  auto g = test::make_shape("plymesh", {string_param("filename", "mesh.ply")}, ctx);
   ASSERT_TRUE(g->mesh());
   EXPECT_EQ(g->primitive_count(), 3u);
   EXPECT_NEAR(g->area(0) + g->area(1) + g->area(2), 1.5, 1e-6);
 
   std::string message = test::scene_error([&] {
-    test::make_shape("plymesh", {test::string_param("filename", "absent.ply", 5)}, ctx);
+    test::make_shape("plymesh", {string_param("filename", "absent.ply", 5)}, ctx);
   });
-  EXPECT_EQ(message, "shapes.pbrt:5:7: error: " + temp_path("absent.ply") + ": cannot open PLY file");
+  EXPECT_EQ(message, "s.pbrt:5:5: error: " + temp_path("absent.ply") + ": cannot open PLY file");
 }
 
 }  // namespace

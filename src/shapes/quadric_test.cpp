@@ -1,28 +1,12 @@
 #include <gtest/gtest.h>
 
-#include <numbers>
-
 #include "core/sampling.h"
 #include "shapes/shape_test_util.h"
 
 namespace entropic {
 namespace {
 
-using test::context;
-using test::make_shape;
-using test::number_param;
-
-constexpr double kPiD = std::numbers::pi;
-
-Parameter fparam(const std::string& name, double v) {
-  return number_param(ParamType::Float, name, {v});
-}
-
-void expect_vec_near(const Vec3& a, const Vec3& b, float eps = 1e-5f) {
-  EXPECT_NEAR(a.x, b.x, eps);
-  EXPECT_NEAR(a.y, b.y, eps);
-  EXPECT_NEAR(a.z, b.z, eps);
-}
+using namespace test;
 
 // Intersects and builds the hit record, as the Embree scene does.
 std::optional<SurfaceInteraction> hit(const Geometry& g, const Ray& ray) {
@@ -32,7 +16,7 @@ std::optional<SurfaceInteraction> hit(const Geometry& g, const Ray& ray) {
 }
 
 TEST(Sphere, HitsAtHandComputedPointsWithOutwardNormals) {
-  auto s = make_shape("sphere", {fparam("radius", 2)});
+  auto s = make_shape("sphere", {float_param("radius", 2)});
   auto a = hit(*s, Ray{{0, 0, -5}, {0, 0, 1}});
   ASSERT_TRUE(a);
   EXPECT_NEAR(a->t, 3, 1e-6);
@@ -56,21 +40,21 @@ TEST(Sphere, HitsAtHandComputedPointsWithOutwardNormals) {
 }
 
 TEST(Sphere, DistantRayKeepsPrecision) {
-  auto s = make_shape("sphere", {fparam("radius", 1)});
+  auto s = make_shape("sphere", {float_param("radius", 1)});
   auto a = hit(*s, Ray{{0, 0.5f, -1e5f}, {0, 0, 1}});
   ASSERT_TRUE(a);
   EXPECT_NEAR(a->p.z, -std::sqrt(0.75), 1e-5);
 }
 
 TEST(Sphere, PartialSphereClipsInZAndPhi) {
-  auto lower = make_shape("sphere", {fparam("radius", 2), fparam("zmax", 0)});
+  auto lower = make_shape("sphere", {float_param("radius", 2), float_param("zmax", 0)});
   auto a = hit(*lower, Ray{{0, 0, 5}, {0, 0, -1}});  // the top is cut away
   ASSERT_TRUE(a);
   EXPECT_NEAR(a->t, 7, 1e-6);
   expect_vec_near(a->n, {0, 0, -1});
   EXPECT_NEAR(a->uv.y, 0, 1e-6);  // v = 0 at zmin = -2
 
-  auto quarter = make_shape("sphere", {fparam("radius", 2), fparam("phimax", 90)});
+  auto quarter = make_shape("sphere", {float_param("radius", 2), float_param("phimax", 90)});
   auto b = hit(*quarter, Ray{{-5, 0.5f, 0.5f}, {1, 0, 0}});  // phi near pi is cut away
   ASSERT_TRUE(b);
   EXPECT_GT(b->p.x, 0);
@@ -107,8 +91,8 @@ TEST(Sphere, TransformedSphere) {
 }
 
 TEST(Sphere, AreaOfZonesAndSpheroids) {
-  auto zone = make_shape("sphere", {fparam("radius", 2), fparam("zmin", -1), fparam("zmax", 1.5),
-                                    fparam("phimax", 180)});
+  auto zone = make_shape("sphere", {float_param("radius", 2), float_param("zmin", -1),
+                                    float_param("zmax", 1.5), float_param("phimax", 180)});
   EXPECT_NEAR(zone->area(0), kPiD * 2 * 2.5, 1e-5);
   // An oblate spheroid (a = 2, c = 1): S = 2 pi a^2 (1 + (1 - e^2) / e atanh(e)).
   auto spheroid = make_shape("sphere", {}, context(Transform::scale(2, 2, 1)));
@@ -118,7 +102,7 @@ TEST(Sphere, AreaOfZonesAndSpheroids) {
 }
 
 TEST(Sphere, UniformAreaSamplingFollowsArchimedes) {
-  auto s = make_shape("sphere", {fparam("radius", 1.5)});
+  auto s = make_shape("sphere", {float_param("radius", 1.5)});
   PCG32 rng(1, 2);
   const int n = 40000, bins = 10;
   std::vector<int> counts(bins);
@@ -144,10 +128,7 @@ TEST(Sphere, SpheroidSamplingPdfMatchesItsArea) {
   double mean_inv_pdf = 0;
   for (int i = 0; i < n; ++i) {
     ShapeSample ss = s->sample(0, test::uniform2(rng));
-    SurfaceInteraction si;
-    si.p = ss.p;
-    si.n = ss.n;
-    ASSERT_NEAR(s->pdf_area(0, si), ss.pdf, 1e-4 * ss.pdf);
+    ASSERT_NEAR(s->pdf_area(0, hit_at(ss)), ss.pdf, 1e-4 * ss.pdf);
     mean_inv_pdf += 1 / ss.pdf / n;
   }
   EXPECT_NEAR(mean_inv_pdf, s->area(0), 0.01 * s->area(0));
@@ -186,8 +167,8 @@ TEST(Sphere, ConeSamplingOfAVeryDistantSphere) {
 }
 
 TEST(Disk, HitsAnnulusAndPhiCut) {
-  auto disk = make_shape("disk", {fparam("height", 1), fparam("radius", 2),
-                                  fparam("innerradius", 1), fparam("phimax", 90)});
+  auto disk = make_shape("disk", {float_param("height", 1), float_param("radius", 2),
+                                  float_param("innerradius", 1), float_param("phimax", 90)});
   auto a = hit(*disk, Ray{{1.2f, 0.5f, 5}, {0, 0, -2}});
   ASSERT_TRUE(a);
   EXPECT_NEAR(a->t, 2, 1e-6);
@@ -205,7 +186,7 @@ TEST(Disk, HitsAnnulusAndPhiCut) {
 }
 
 TEST(Disk, AnnulusSamplingIsUniformByArea) {
-  auto disk = make_shape("disk", {fparam("radius", 2), fparam("innerradius", 1)});
+  auto disk = make_shape("disk", {float_param("radius", 2), float_param("innerradius", 1)});
   PCG32 rng(7, 8);
   const int n = 40000, bins = 8;
   std::vector<int> counts(bins);
@@ -226,7 +207,7 @@ TEST(Disk, AnnulusSamplingIsUniformByArea) {
 }
 
 TEST(Disk, AreaSampledSolidAnglePdfIntegratesToOne) {
-  auto disk = make_shape("disk", {fparam("radius", 1)},
+  auto disk = make_shape("disk", {float_param("radius", 1)},
                          context(Transform::translate({0.3f, 0, 1})));
   Point3 ref(0, 0, 0);
   PCG32 rng(9, 10);
@@ -239,10 +220,7 @@ TEST(Disk, AreaSampledSolidAnglePdfIntegratesToOne) {
   EXPECT_NEAR(integral, 1, 0.02);
   auto ss = disk->sample_solid_angle(0, ref, Point2(0.4f, 0.6f));
   ASSERT_TRUE(ss);
-  SurfaceInteraction si;
-  si.p = ss->p;
-  si.n = ss->n;
-  EXPECT_NEAR(disk->pdf_solid_angle(0, ref, si), ss->pdf, 1e-4 * ss->pdf);
+  EXPECT_NEAR(disk->pdf_solid_angle(0, ref, hit_at(*ss)), ss->pdf, 1e-4 * ss->pdf);
 }
 
 TEST(Cylinder, HitsFromOutsideAndInside) {
@@ -261,7 +239,8 @@ TEST(Cylinder, HitsFromOutsideAndInside) {
   EXPECT_FALSE(hit(*cyl, Ray{{0, 0, 5}, {0, 0, -1}}));     // along the axis
   EXPECT_NEAR(cyl->area(0), 4 * kPiD, 1e-5);
 
-  auto half = make_shape("cylinder", {fparam("phimax", 180), fparam("zmin", 0), fparam("zmax", 2)});
+  auto half = make_shape("cylinder",
+                         {float_param("phimax", 180), float_param("zmin", 0), float_param("zmax", 2)});
   auto c = hit(*half, Ray{{0, -5, 1}, {0, 1, 0}});  // y < 0 is cut away: the far wall
   ASSERT_TRUE(c);
   EXPECT_NEAR(c->t, 6, 1e-6);
@@ -279,13 +258,13 @@ TEST(Cylinder, StretchedCylinderArea) {
 
 TEST(Quadrics, ParameterErrorsPointAtTheParameter) {
   EXPECT_EQ(test::scene_error([] { make_shape("sphere", {number_param(ParamType::Float, "radius", {-1}, 4)}); }),
-            "shapes.pbrt:4:7: error: sphere \"radius\" must be positive");
+            "s.pbrt:4:5: error: sphere \"radius\" must be positive");
   EXPECT_EQ(test::scene_error([] {
               make_shape("disk", {number_param(ParamType::Float, "innerradius", {3}, 6)});
             }),
-            "shapes.pbrt:6:7: error: disk \"innerradius\" must be in [0, radius) (radius is 1)");
+            "s.pbrt:6:5: error: disk \"innerradius\" must be in [0, radius) (radius is 1)");
   EXPECT_EQ(test::scene_error([] { make_shape("cylinder", {number_param(ParamType::Float, "height", {1}, 8)}); }),
-            "shapes.pbrt:8:7: error: unknown parameter 'height' for shape 'cylinder'; valid "
+            "s.pbrt:8:5: error: unknown parameter 'height' for shape 'cylinder'; valid "
             "parameters: \"float radius\", \"float zmin\", \"float zmax\", \"float phimax\", "
             "\"bool onesided\"");
 }

@@ -26,6 +26,32 @@ Bounds3 Geometry::primitive_bounds(int) const {
       "Geometry::primitive_bounds called on a geometry Embree intersects natively");
 }
 
+SurfaceInteraction surface_interaction(const Ray& ray, float t, const Point3& p, const Normal3& n,
+                                       const Normal3& ns, const Vec3& dpdu, Point2 uv) {
+  SurfaceInteraction si;
+  si.p = p;
+  si.t = t;
+  si.n = n;
+  si.ns = ns;
+  si.dpdu = dpdu;
+  if (!(length_squared(cross(si.dpdu, si.n)) > 0)) {
+    Vec3 unused;
+    coordinate_system(si.n, &si.dpdu, &unused);
+  }
+  si.uv = uv;
+  si.wo = -normalize(ray.d);
+  return si;
+}
+
+void transform_vertices(const Transform& object_to_world, std::vector<Point3>* positions,
+                        std::vector<Normal3>* normals) {
+  for (Point3& p : *positions) p = object_to_world.point(p);
+  for (Normal3& n : *normals) {
+    n = object_to_world.normal(n);
+    if (length_squared(n) > 0) n = normalize(n);
+  }
+}
+
 float Geometry::pdf_area(int prim, const SurfaceInteraction&) const { return 1 / area(prim); }
 
 std::optional<ShapeSample> Geometry::sample_solid_angle(int prim, const Point3& ref,

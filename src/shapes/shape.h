@@ -74,6 +74,17 @@ class Geometry {
   virtual float pdf_solid_angle(int prim, const Point3& ref, const SurfaceInteraction& hit) const;
 };
 
+// The hit record Geometry::interaction returns for `ray` reaching a surface point at ray
+// parameter t. A dpdu that is zero or parallel to n (degenerate uvs, a pole of the
+// parameterisation) is replaced by a tangent of n: shading frames are built from it.
+SurfaceInteraction surface_interaction(const Ray& ray, float t, const Point3& p, const Normal3& n,
+                                       const Normal3& ns, const Vec3& dpdu, Point2 uv);
+
+// A mesh's object-space vertices taken to world space: positions as points, normals as normals,
+// renormalised (zero normals stay zero).
+void transform_vertices(const Transform& object_to_world, std::vector<Point3>* positions,
+                        std::vector<Normal3>* normals);
+
 // What the scene builder passes to a shape plugin.
 struct ShapeContext {
   Transform object_to_world;

@@ -1,41 +1,43 @@
-// Helpers for the shape tests: parameter lists as the parser would build them, and
-// creating shapes through the registry.
+// Helpers for the shape tests: creating shapes through the registry, checks and statistics.
 #pragma once
 
 #include <gtest/gtest.h>
 
 #include <memory>
+#include <numbers>
 #include <string>
 #include <vector>
 
 #include "core/param_dict.h"
 #include "core/rng.h"
+#include "core/test_params.h"
 #include "shapes/shape.h"
 
 namespace entropic::test {
 
-inline FileLoc loc_at(int line) {
-  static auto file = source_file("shapes.pbrt");
-  return FileLoc{file, line, 7};
+constexpr double kPiD = std::numbers::pi;
+
+inline void expect_vec_near(const Vec3& a, const Vec3& b, float eps = 1e-5f) {
+  EXPECT_NEAR(a.x, b.x, eps);
+  EXPECT_NEAR(a.y, b.y, eps);
+  EXPECT_NEAR(a.z, b.z, eps);
 }
 
-inline Parameter number_param(ParamType type, const std::string& name, std::vector<double> values,
-                              int line = 1) {
-  Parameter p{type, name, std::move(values), {}, {}, loc_at(line)};
-  return p;
-}
-
-inline Parameter string_param(const std::string& name, const std::string& value, int line = 1) {
-  Parameter p{ParamType::String, name, {}, {value}, {}, loc_at(line)};
-  return p;
-}
-
+// The one Geometry a shape plugin creates; its directive stands at line 100.
 inline std::shared_ptr<Geometry> make_shape(const std::string& name, std::vector<Parameter> params,
                                             const ShapeContext& ctx = {}) {
-  ParamDict dict(std::move(params), loc_at(100));
-  auto shapes = shape_registry().create(name, dict, ctx, loc_at(100));
+  ParamDict dict(std::move(params), test_loc(100));
+  auto shapes = shape_registry().create(name, dict, ctx, test_loc(100));
   EXPECT_EQ(shapes.size(), 1u);
   return shapes.at(0);
+}
+
+// The hit record at a sampled point, as far as the pdf queries read it.
+inline SurfaceInteraction hit_at(const ShapeSample& s) {
+  SurfaceInteraction si;
+  si.p = s.p;
+  si.n = s.n;
+  return si;
 }
 
 inline ShapeContext context(const Transform& t, bool reverse = false) {

@@ -73,20 +73,12 @@ TriangleMeshGeometry::SurfacePoint TriangleMeshGeometry::evaluate(int prim, floa
 
 SurfaceInteraction TriangleMeshGeometry::interaction(int prim, const Ray& ray,
                                                      const PrimitiveHit& hit) const {
-  SurfacePoint s = evaluate(prim, hit.u, hit.v);
-  SurfaceInteraction si;
-  si.p = s.p;
-  si.t = hit.t;
-  si.n = s.normals.n;
-  si.ns = s.normals.ns;
-  si.uv = s.uv;
-  si.wo = -normalize(ray.d);
-
   const int* v = &mesh_.indices[3 * prim];
+  Vec3 dpdu;
   if (!mesh_.tangents.empty()) {
     float b0 = 1 - hit.u - hit.v;
-    si.dpdu = mesh_.tangents[v[0]] * b0 + mesh_.tangents[v[1]] * hit.u +
-              mesh_.tangents[v[2]] * hit.v;
+    dpdu = mesh_.tangents[v[0]] * b0 + mesh_.tangents[v[1]] * hit.u +
+           mesh_.tangents[v[2]] * hit.v;
   } else {
     // dp/du from the uv parameterisation: [dp02 dp12] = [dpdu dpdv] [duv02 duv12].
     Point2 uv[3];
@@ -94,13 +86,10 @@ SurfaceInteraction TriangleMeshGeometry::interaction(int prim, const Ray& ray,
     Vec2 duv02 = uv[0] - uv[2], duv12 = uv[1] - uv[2];
     Vec3 dp02 = corner(prim, 0) - corner(prim, 2), dp12 = corner(prim, 1) - corner(prim, 2);
     float det = duv02.x * duv12.y - duv02.y * duv12.x;
-    if (std::abs(det) > 1e-9f) si.dpdu = (dp02 * duv12.y - dp12 * duv02.y) / det;
+    if (std::abs(det) > 1e-9f) dpdu = (dp02 * duv12.y - dp12 * duv02.y) / det;
   }
-  if (!(length_squared(cross(si.dpdu, si.n)) > 0)) {
-    Vec3 unused;
-    coordinate_system(si.n, &si.dpdu, &unused);
-  }
-  return si;
+  SurfacePoint s = evaluate(prim, hit.u, hit.v);
+  return surface_interaction(ray, hit.t, s.p, s.normals.n, s.normals.ns, dpdu, s.uv);
 }
 
 ShapeSample TriangleMeshGeometry::sample(int prim, Point2 u) const {
@@ -156,11 +145,7 @@ std::shared_ptr<TriangleMeshGeometry> make_triangle_mesh_geometry(TriangleMesh m
                                                                   const ShapeContext& ctx) {
   const Transform& t = ctx.object_to_world;
   if (!t.is_identity()) {
-    for (Point3& p : mesh.positions) p = t.point(p);
-    for (Normal3& n : mesh.normals) {
-      n = t.normal(n);
-      if (length_squared(n) > 0) n = normalize(n);
-    }
+    transform_vertices(t, &mesh.positions, &mesh.normals);
     for (Vec3& s : mesh.tangents) s = t.vector(s);
   }
   mesh.reverse_orientation = ctx.reverse_orientation;

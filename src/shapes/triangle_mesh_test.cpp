@@ -1,7 +1,5 @@
 #include <gtest/gtest.h>
 
-#include <numbers>
-
 #include "core/sampling.h"
 #include "shapes/shape_test_util.h"
 #include "shapes/spherical_triangle.h"
@@ -9,23 +7,13 @@
 namespace entropic {
 namespace {
 
-using test::context;
-using test::make_shape;
-using test::number_param;
-
-constexpr double kPiD = std::numbers::pi;
+using namespace test;
 
 Parameter P(std::vector<double> v, int line = 2) {
   return number_param(ParamType::Point3, "P", std::move(v), line);
 }
 Parameter indices(std::vector<double> v, int line = 3) {
   return number_param(ParamType::Integer, "indices", std::move(v), line);
-}
-
-void expect_vec_near(const Vec3& a, const Vec3& b, float eps = 1e-5f) {
-  EXPECT_NEAR(a.x, b.x, eps);
-  EXPECT_NEAR(a.y, b.y, eps);
-  EXPECT_NEAR(a.z, b.z, eps);
 }
 
 // A right triangle in z = 0 wound counter-clockwise seen from +z.
@@ -83,23 +71,23 @@ TEST(TriangleMesh, ValidationErrorsPointAtParameters) {
     return test::scene_error([&] { make_shape("trianglemesh", params); });
   };
   EXPECT_EQ(err({indices({0, 1, 2})}),
-            "shapes.pbrt:100:7: error: trianglemesh needs vertex positions \"point3 P\"");
+            "s.pbrt:100:5: error: trianglemesh needs vertex positions \"point3 P\"");
   EXPECT_EQ(err({P({0, 0, 0, 1, 0, 0, 0, 1, 0, 1, 1, 0})}),
-            "shapes.pbrt:100:7: error: trianglemesh needs \"integer indices\" unless \"P\" has "
+            "s.pbrt:100:5: error: trianglemesh needs \"integer indices\" unless \"P\" has "
             "exactly 3 vertices (it has 4)");
   EXPECT_EQ(err({P(kTriangle), indices({0, 1, 2, 0}, 9)}),
-            "shapes.pbrt:9:7: error: \"indices\" has 4 values, which is not a multiple of 3");
+            "s.pbrt:9:5: error: \"indices\" has 4 values, which is not a multiple of 3");
   EXPECT_EQ(err({P(kTriangle), indices({0, 1, 3}, 9)}),
-            "shapes.pbrt:9:7: error: \"indices\" has vertex index 3 out of range for 3 vertices "
+            "s.pbrt:9:5: error: \"indices\" has vertex index 3 out of range for 3 vertices "
             "in \"P\"");
   EXPECT_EQ(err({P(kTriangle), number_param(ParamType::Point2, "uv", {0, 0, 1, 1}, 11)}),
-            "shapes.pbrt:11:7: error: \"uv\" has 2 values for 3 vertices in \"P\"");
+            "s.pbrt:11:5: error: \"uv\" has 2 values for 3 vertices in \"P\"");
   EXPECT_EQ(err({P(kTriangle), number_param(ParamType::Normal3, "N", {0, 0, 1}, 12)}),
-            "shapes.pbrt:12:7: error: \"N\" has 1 values for 3 vertices in \"P\"");
+            "s.pbrt:12:5: error: \"N\" has 1 values for 3 vertices in \"P\"");
   EXPECT_EQ(err({P(kTriangle), number_param(ParamType::Integer, "faceIndices", {0, 1}, 13)}),
-            "shapes.pbrt:13:7: error: \"faceIndices\" has 2 values for 1 triangles");
+            "s.pbrt:13:5: error: \"faceIndices\" has 2 values for 1 triangles");
   EXPECT_EQ(err({P({0, 0, 0, 1}, 14)}),
-            "shapes.pbrt:14:7: error: parameter 'P' needs a multiple of 3 values, has 4");
+            "s.pbrt:14:5: error: parameter 'P' needs a multiple of 3 values, has 4");
 }
 
 TEST(TriangleMesh, AreaSamplingIsUniform) {
@@ -165,20 +153,14 @@ TEST(SphericalTriangle, SolidAnglePdfIntegratesToOneNearAndFar) {
     double integral = 0;
     for (int i = 0; i < n; ++i) {
       ShapeSample s = g->sample(0, test::uniform2(rng));
-      SurfaceInteraction si;
-      si.p = s.p;
-      si.n = s.n;
       Vec3 w = ref - s.p;
       double cos_over_d2 = std::abs(dot(s.n, normalize(w))) / length_squared(w);
-      integral += g->pdf_solid_angle(0, ref, si) * cos_over_d2 * g->area(0) / n;
+      integral += g->pdf_solid_angle(0, ref, hit_at(s)) * cos_over_d2 * g->area(0) / n;
     }
     EXPECT_NEAR(integral, 1, 0.02) << "from z = " << ref.z;
     auto s = g->sample_solid_angle(0, ref, Point2(0.3f, 0.6f));
     ASSERT_TRUE(s);
-    SurfaceInteraction si;
-    si.p = s->p;
-    si.n = s->n;
-    EXPECT_NEAR(g->pdf_solid_angle(0, ref, si), s->pdf, 1e-4 * s->pdf);
+    EXPECT_NEAR(g->pdf_solid_angle(0, ref, hit_at(*s)), s->pdf, 1e-4 * s->pdf);
   }
 }
 

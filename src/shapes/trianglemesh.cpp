@@ -8,16 +8,9 @@ namespace {
 
 std::vector<std::shared_ptr<Geometry>> create_triangle_mesh(const ParamDict& params,
                                                             const ShapeContext& ctx) {
-  TriangleMesh mesh;
-  mesh.positions = required_positions(params, "trianglemesh");
-  size_t nv = mesh.positions.size();
-  mesh.indices = read_indices(params, "trianglemesh", 3, nv);
-  mesh.normals = params.get_normals("N");
-  check_per_vertex(params, "N", mesh.normals.size(), nv);
-  mesh.uvs = params.get_point2s("uv");
-  check_per_vertex(params, "uv", mesh.uvs.size(), nv);
+  auto mesh = read_inline_mesh<TriangleMesh>(params, "trianglemesh", 3);
   mesh.tangents = params.get_vector3s("S");
-  check_per_vertex(params, "S", mesh.tangents.size(), nv);
+  check_per_vertex(params, "S", mesh.tangents.size(), mesh.positions.size());
   // Per-face ptex indices: validated as pbrt-v4 does, unused since entropic has no ptex.
   std::vector<int> face_indices = params.get_ints("faceIndices");
   if (!face_indices.empty() && face_indices.size() != mesh.triangle_count())

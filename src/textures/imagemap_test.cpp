@@ -5,25 +5,13 @@
 
 #include <filesystem>
 
+#include "core/test_params.h"
 #include "image/image.h"
 #include "textures/image_cache.h"
 #include "textures/texture.h"
 
 namespace entropic {
 namespace {
-
-FileLoc loc_at(int line) { return FileLoc{source_file("i.pbrt"), line, 4}; }
-
-Parameter string_param(const std::string& name, const std::string& v, int line = 1) {
-  Parameter p{ParamType::String, name, {}, {v}, {}, {}};
-  p.loc = loc_at(line);
-  return p;
-}
-Parameter float_param(const std::string& name, double v) {
-  Parameter p{ParamType::Float, name, {v}, {}, {}, {}};
-  p.loc = loc_at(1);
-  return p;
-}
 
 class ImageMap : public ::testing::Test {
  protected:
@@ -51,8 +39,8 @@ class ImageMap : public ::testing::Test {
     TextureContext ctx;
     ctx.type = type;
     ctx.search_directory = dir_.string();
-    return texture_registry().create("imagemap", ParamDict(std::move(params), loc_at(1)), ctx,
-                                     loc_at(1));
+    return texture_registry().create("imagemap", ParamDict(std::move(params), test_loc(1)), ctx,
+                                     test_loc(1));
   }
   static TextureEvalContext at(float s, float t) { return {{}, {0, 0, 1}, {s, t}}; }
 
@@ -85,7 +73,7 @@ TEST_F(ImageMap, PointFilterWrapModesScaleAndInvert) {
   auto clamp = make({string_param("filename", "quad.exr"), string_param("wrap", "clamp")});
   expect_rgb_near(clamp->evaluate(at(-3.0f, 0.75f)), RGB(1, 0, 0));
   auto inverted = make({string_param("filename", "quad.exr"), float_param("scale", 0.5),
-                        Parameter{ParamType::Bool, "invert", {}, {}, {true}, loc_at(1)}});
+                        bool_param("invert", true)});
   expect_rgb_near(inverted->evaluate(at(0.25f, 0.75f)), RGB(0.5f, 1, 1));
   // Float textures read the first channel.
   auto red = make({string_param("filename", "quad.exr")}, TextureType::Float);
@@ -126,14 +114,14 @@ TEST_F(ImageMap, Errors) {
     }
     return "no error";
   };
-  EXPECT_EQ(error_of({}), "i.pbrt:1:4: error: imagemap needs \"string filename\"");
+  EXPECT_EQ(error_of({}), "s.pbrt:1:5: error: imagemap needs \"string filename\"");
   EXPECT_EQ(error_of({string_param("filename", "quad.exr"), string_param("wrap", "mirror", 3)}),
-            "i.pbrt:3:4: error: unknown wrap mode 'mirror'; expected repeat, black or clamp");
+            "s.pbrt:3:5: error: unknown wrap mode 'mirror'; expected repeat, black or clamp");
   EXPECT_EQ(error_of({string_param("filename", "quad.exr"), string_param("encoding", "log", 2)}),
-            "i.pbrt:2:4: error: unknown encoding 'log'; expected sRGB, linear or \"gamma "
+            "s.pbrt:2:5: error: unknown encoding 'log'; expected sRGB, linear or \"gamma "
             "<value>\"");
   std::string missing = error_of({string_param("filename", "nothere.png", 5)});
-  EXPECT_EQ(missing.rfind("i.pbrt:5:4: error: cannot read image", 0), 0u) << missing;
+  EXPECT_EQ(missing.rfind("s.pbrt:5:5: error: cannot read image", 0), 0u) << missing;
 }
 
 }  // namespace

@@ -8,16 +8,6 @@
 namespace entropic {
 namespace {
 
-FileLoc loc_at(int line) { return test_file_loc("t.pbrt", line, 2); }
-
-Parameter number_param(ParamType t, const std::string& name, std::vector<double> v, int line = 1) {
-  return make_number_param(t, name, std::move(v), loc_at(line));
-}
-Parameter string_param(ParamType t, const std::string& name, std::vector<std::string> v,
-                       int line = 1) {
-  return make_string_param(t, name, std::move(v), loc_at(line));
-}
-
 struct Fixture {
   NamedTextures named;
   std::shared_ptr<const Texture> make(const std::string& name, std::vector<Parameter> params,
@@ -27,8 +17,8 @@ struct Fixture {
     ctx.type = type;
     ctx.object_to_world = object_to_world;
     ctx.textures = &named;
-    return texture_registry().create(name, ParamDict(std::move(params), loc_at(1)), ctx,
-                                     loc_at(1));
+    return texture_registry().create(name, ParamDict(std::move(params), test_loc(1)), ctx,
+                                     test_loc(1));
   }
   std::string error_of(const std::string& name, std::vector<Parameter> params,
                        TextureType type = TextureType::Spectrum) {
@@ -84,11 +74,11 @@ TEST(Texture, Checkerboard3DUsesTextureSpace) {
   EXPECT_EQ(solid->evaluate_float(at_point({0.4f, 0.2f, 0.2f})), 0);   // cell (-1, 0, 0)
   EXPECT_EQ(solid->evaluate_float(at_point({0.6f, 1.2f, 2.2f})), 0);   // cell (0, 1, 2)
   EXPECT_EQ(f.error_of("checkerboard", {number_param(ParamType::Integer, "dimension", {4}, 3)}),
-            "t.pbrt:3:2: error: checkerboard dimension must be 2 or 3, not 4");
+            "s.pbrt:3:5: error: checkerboard dimension must be 2 or 3, not 4");
   // 3D checkerboards have no 2D mapping.
   EXPECT_EQ(f.error_of("checkerboard", {number_param(ParamType::Integer, "dimension", {3}),
                                         number_param(ParamType::Float, "uscale", {2}, 4)}),
-            "t.pbrt:4:2: error: parameter 'uscale' is not used by texture 'checkerboard' with "
+            "s.pbrt:4:5: error: parameter 'uscale' is not used by texture 'checkerboard' with "
             "these settings");
 }
 
@@ -112,7 +102,7 @@ TEST(Texture, MappingsOtherThanUV) {
   EXPECT_EQ(cylindrical->evaluate_float(at_point({1, 0, 0.5f})), 1);
   EXPECT_EQ(cylindrical->evaluate_float(at_point({1, 0, 1.5f})), 0);
   EXPECT_EQ(f.error_of("checkerboard", {string_param(ParamType::String, "mapping", {"cubic"}, 5)}),
-            "t.pbrt:5:2: error: unknown texture mapping 'cubic'; expected uv, spherical, "
+            "s.pbrt:5:5: error: unknown texture mapping 'cubic'; expected uv, spherical, "
             "cylindrical or planar");
 }
 
@@ -149,10 +139,10 @@ TEST(Texture, ReferencesAreCheckedByKind) {
   f.named.spectrum_textures["colour"] = std::make_shared<ConstantTexture>(RGB(1));
   // Float textures look in the float namespace only.
   EXPECT_EQ(f.error_of("scale", {string_param(ParamType::Texture, "scale", {"colour"}, 7)}),
-            "t.pbrt:7:2: error: float texture 'colour' is not defined");
+            "s.pbrt:7:5: error: float texture 'colour' is not defined");
   EXPECT_EQ(f.error_of("mix", {number_param(ParamType::RGB, "tex1", {1, 1, 1}, 2)},
                        TextureType::Float),
-            "t.pbrt:2:2: error: parameter 'tex1' has type rgb; expected float");
+            "s.pbrt:2:5: error: parameter 'tex1' has type rgb; expected float");
 }
 
 }  // namespace
