@@ -90,6 +90,34 @@ AttributeEnd
   EXPECT_NEAR(regularized.g - plain.g, 0.5f / (9 * kPi), 0.004f);
 }
 
+// pbrt-v4's "alpha": a black square with a 2x2 checkerboard alpha (1 on even cells, 0 on odd
+// ones) under a constant sky L = 1, seen straight on: pixels over the holes see the sky (1),
+// the others the black surface (0); the cells' edges fall between pixels.
+TEST(Analytic, AlphaTextureCutsHolesThroughToTheSky) {
+  Image image = render_scene_text(R"(
+LookAt 0 0 1  0 0 0  0 1 0
+Camera "orthographic" "float screenwindow" [ -1 1 -1 1 ]
+Film "rgb" "integer xresolution" [ 8 ] "integer yresolution" [ 8 ]
+PixelFilter "box"
+Sampler "stratified" "integer xsamples" [ 2 ] "integer ysamples" [ 2 ]
+WorldBegin
+LightSource "infinite" "rgb L" [ 1 1 1 ]
+Texture "holes" "float" "checkerboard" "float uscale" [ 2 ] "float vscale" [ 2 ]
+    "float tex1" [ 1 ] "float tex2" [ 0 ]
+Material "diffuse" "rgb reflectance" [ 0 0 0 ]
+Shape "trianglemesh" "point3 P" [ -1 -1 0  1 -1 0  1 1 0  -1 1 0 ]
+    "point2 uv" [ 0 0  1 0  1 1  0 1 ] "integer indices" [ 0 1 2  0 2 3 ]
+    "texture alpha" "holes"
+)");
+  const float corner = image.at(0, 0, 1);
+  EXPECT_TRUE(corner == 0.0f || corner == 1.0f) << corner;
+  for (int y = 0; y < 8; ++y)
+    for (int x = 0; x < 8; ++x) {
+      bool same_cell_parity = (x < 4) == (y < 4);
+      EXPECT_FLOAT_EQ(image.at(x, y, 1), same_cell_parity ? corner : 1 - corner) << x << "," << y;
+    }
+}
+
 TEST(Analytic, AmbientOcclusionOfAnOpenPlaneIsOne) {
   Image image = render_scene_text(R"(
 LookAt 0 0 1  0 0 0  0 1 0

@@ -94,15 +94,28 @@ NamedTextures create_textures(const SceneDescription& d) {
   return named;
 }
 
+// A shape's "alpha": null where it is opaque (absent, or a constant of at least 1).
+std::shared_ptr<const Texture> shape_alpha(const ShapeEntity& s, const NamedTextures& textures) {
+  if (!s.params.find("alpha")) return nullptr;
+  auto alpha = get_float_texture(s.params, "alpha", 1, textures);
+  if (alpha->is_constant() && alpha->evaluate_float({}) >= 1) return nullptr;
+  if (s.area_light >= 0)
+    warn(s.loc, "\"alpha\" cuts the shape out for rays, but its area light still emits "
+                "everywhere");
+  return alpha;
+}
+
 // Creates a shape's geometries and, for emitters, one area light per primitive.
-void add_shape(const SceneDescription& d, const ShapeEntity& s, MaterialTable& materials,
-               std::vector<Primitive>& out, std::vector<std::shared_ptr<Light>>* lights) {
+void add_shape(const SceneDescription& d, const ShapeEntity& s, const NamedTextures& textures,
+               MaterialTable& materials, std::vector<Primitive>& out,
+               std::vector<std::shared_ptr<Light>>* lights) {
   ShapeContext ctx{s.object_to_world, s.reverse_orientation, d.search_directory, s.loc};
   bool one_sided = shape_is_one_sided(s.params);
+  std::shared_ptr<const Texture> alpha = shape_alpha(s, textures);
   auto geometries = shape_registry().create(s.name, s.params, ctx, s.loc);
   auto material = materials.resolve(s.material);
   for (auto& g : geometries) {
-    Primitive prim{g, material.get(), {}, one_sided};
+    Primitive prim{g, material.get(), {}, one_sided, alpha};
     if (s.area_light >= 0 && lights) {
       const SceneEntity& al = d.area_lights.at(s.area_light);
       for (size_t i = 0; i < g->primitive_count(); ++i) {
@@ -126,7 +139,7 @@ BuiltScene build_scene(const SceneDescription& d) {
   MaterialTable materials(d, textures);
 
   std::vector<Primitive> world;
-  for (const ShapeEntity& s : d.shapes) add_shape(d, s, materials, world, &scene.lights);
+  for (const ShapeEntity& s : d.shapes) add_shape(d, s, textures, materials, world, &scene.lights);
 
   std::map<std::string, std::vector<Primitive>> instances;
   for (const auto& [name, def] : d.instances) {
@@ -134,7 +147,7 @@ BuiltScene build_scene(const SceneDescription& d) {
     for (const ShapeEntity& s : def.shapes) {
       if (s.area_light >= 0)
         warn(s.loc, "area lights inside ObjectBegin are not supported; the shape does not emit");
-      add_shape(d, s, materials, prims, nullptr);
+      add_shape(d, s, textures, materials, prims, nullptr);
     }
   }
   std::vector<InstancePlacement> placements;

@@ -29,6 +29,18 @@ inline uint64_t hash_values(std::initializer_list<uint64_t> values) {
 
 inline float hash_float(uint64_t h) { return std::min(float(h >> 40) * 0x1p-24f, kOneMinusEpsilon); }
 
+// A uniform value in [0, 1) that is a pure function of two vectors' bits (a point and a
+// direction: per-hit or per-ray choices that must not use sampler dimensions).
+inline float hash_float(const Vec3& a, const Vec3& b) {
+  auto bits = [](float f) {
+    uint32_t u;
+    std::memcpy(&u, &f, sizeof u);
+    return uint64_t(u);
+  };
+  return hash_float(
+      hash_values({bits(a.x), bits(a.y), bits(a.z), bits(b.x), bits(b.y), bits(b.z)}));
+}
+
 class PCG32 {
  public:
   PCG32() = default;

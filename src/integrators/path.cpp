@@ -15,15 +15,7 @@ namespace {
 
 // A stable per-hit value for stochastic material choices (mix), independent of the sampler's
 // dimension order: a hash of the hit position and direction.
-float material_choice(const SurfaceInteraction& si) {
-  auto bits = [](float f) {
-    uint32_t u;
-    std::memcpy(&u, &f, sizeof u);
-    return uint64_t(u);
-  };
-  return hash_float(hash_values({bits(si.p.x), bits(si.p.y), bits(si.p.z), bits(si.wo.x),
-                                 bits(si.wo.y), bits(si.wo.z)}));
-}
+float material_choice(const SurfaceInteraction& si) { return hash_float(si.p, si.wo); }
 
 class PathIntegrator final : public RayIntegrator {
  public:

@@ -3,9 +3,12 @@
 #include <embree3/rtcore.h>
 #include <fmt/format.h>
 
+#include <cmath>
 #include <cstring>
 #include <mutex>
 #include <stdexcept>
+
+#include "core/rng.h"
 
 namespace entropic {
 
@@ -24,9 +27,17 @@ Ray ray_from(RTCRayN* rays, unsigned n, unsigned i) {
              RTCRayN_tfar(rays, n, i)};
 }
 
-bool seen_from_front(const Primitive& primitive, int prim, const Ray& ray,
-                     const PrimitiveHit& hit) {
-  return dot(primitive.geometry->hit_normal(prim, ray, hit), ray.d) < 0;
+// Whether a hit does not count: the back of a one-sided surface, or cut out by alpha.
+bool passes_through(const Primitive& primitive, int prim, const Ray& ray,
+                    const PrimitiveHit& hit) {
+  const Geometry& geometry = *primitive.geometry;
+  if (primitive.one_sided && !(dot(geometry.hit_normal(prim, ray, hit), ray.d) < 0)) return true;
+  if (!primitive.alpha) return false;
+  SurfaceInteraction si = geometry.interaction(prim, ray, hit);
+  float a = primitive.alpha->evaluate_float({si.p, si.n, si.uv});
+  if (a >= 1) return false;
+  if (a <= 0) return true;
+  return hash_float(ray.o, ray.d) >= a;
 }
 
 void user_bounds(const RTCBoundsFunctionArguments* args) {
@@ -34,14 +45,14 @@ void user_bounds(const RTCBoundsFunctionArguments* args) {
   *args->bounds_o = RTCBounds{b.min.x, b.min.y, b.min.z, 0, b.max.x, b.max.y, b.max.z, 0};
 }
 
-// The closest hit with t in (tmin, ray.tmax) that a one-sided primitive shows: a quadric has
-// at most two roots along a ray, so the loop ends after the second.
+// The closest hit with t in (tmin, ray.tmax) that counts (passes_through): a quadric has at
+// most two roots along a ray, so the loop ends after the second. The search restarts just
+// beyond the hit's float t, which may have been rounded down from the root.
 std::optional<PrimitiveHit> visible_hit(const Primitive& primitive, int prim, const Ray& ray,
                                         float tmin) {
   std::optional<PrimitiveHit> hit = primitive.geometry->intersect(prim, ray, tmin);
-  while (hit && hit->t < ray.tmax && primitive.one_sided &&
-         !seen_from_front(primitive, prim, ray, *hit))
-    hit = primitive.geometry->intersect(prim, ray, hit->t);
+  while (hit && hit->t < ray.tmax && passes_through(primitive, prim, ray, *hit))
+    hit = primitive.geometry->intersect(prim, ray, std::nextafter(hit->t, kInfinity));
   if (hit && !(hit->t < ray.tmax)) return std::nullopt;
   return hit;
 }
@@ -79,17 +90,17 @@ void user_occluded(const RTCOccludedFunctionNArguments* args) {
   }
 }
 
-// For one-sided triangle meshes (both closest-hit and occlusion queries): Embree offers each
-// candidate hit, with the ray's tfar at its distance; a back hit is rejected and traversal
-// goes on behind it.
-void cull_back_hits(const RTCFilterFunctionNArguments* args) {
+// For one-sided or alpha-masked triangle meshes (closest-hit and occlusion queries): Embree
+// offers each candidate hit, with the ray's tfar at its distance; a rejected hit lets
+// traversal go on behind it.
+void filter_hits(const RTCFilterFunctionNArguments* args) {
   const Primitive& primitive = primitive_of(args->geometryUserPtr);
   for (unsigned i = 0; i < args->N; ++i) {
     if (args->valid[i] != -1) continue;
     PrimitiveHit hit{RTCRayN_tfar(args->ray, args->N, i), RTCHitN_u(args->hit, args->N, i),
                      RTCHitN_v(args->hit, args->N, i)};
-    if (!seen_from_front(primitive, int(RTCHitN_primID(args->hit, args->N, i)),
-                         ray_from(args->ray, args->N, i), hit))
+    if (passes_through(primitive, int(RTCHitN_primID(args->hit, args->N, i)),
+                       ray_from(args->ray, args->N, i), hit))
       args->valid[i] = 0;
   }
 }
@@ -153,9 +164,9 @@ struct EmbreeScene::Impl {
         std::memcpy(vertices, mesh->positions.data(), mesh->positions.size() * sizeof(Point3));
       rtcSetSharedGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
                                  mesh->indices.data(), 0, 3 * sizeof(int), count);
-      if (primitive.one_sided) {
-        rtcSetGeometryIntersectFilterFunction(g, cull_back_hits);
-        rtcSetGeometryOccludedFilterFunction(g, cull_back_hits);
+      if (primitive.one_sided || primitive.alpha) {
+        rtcSetGeometryIntersectFilterFunction(g, filter_hits);
+        rtcSetGeometryOccludedFilterFunction(g, filter_hits);
       }
     } else {
       g = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_USER);

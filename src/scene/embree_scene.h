@@ -11,6 +11,7 @@
 
 #include "core/interaction.h"
 #include "shapes/shape.h"
+#include "textures/texture.h"
 
 namespace entropic {
 
@@ -20,6 +21,10 @@ struct Primitive {
   const Material* material = nullptr;
   std::vector<const Light*> area_lights;  // empty, or geometry->primitive_count() entries
   bool one_sided = false;  // rays that reach the back of the geometric normal pass through
+  // pbrt-v4's cut-out opacity: a hit where it is a < 1 is kept when a hash of the ray is
+  // below a (so a = 0 is never hit, and a ray meets the same surface every time). Null:
+  // opaque. Evaluated in the geometry's own space (instance space inside an instance).
+  std::shared_ptr<const Texture> alpha = nullptr;
 };
 
 struct InstancePlacement {

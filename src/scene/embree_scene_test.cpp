@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <thread>
 
 #include "core/param_dict.h"
@@ -171,6 +172,31 @@ TEST(EmbreeScene, OneSidedQuadricsShowTheirFrontRoot) {
   expect_vec_near(b->n, {0, 0, -1});
   EXPECT_FALSE(inward.occluded(Ray{{0, 0, -3}, {0, 0, 1}, 3}));
   EXPECT_TRUE(inward.occluded(Ray{{0, 0, -3}, {0, 0, 1}, 5}));
+}
+
+// Alpha 0 hides a surface from every ray; alpha 0.3 lets a ray through where a hash of the
+// ray is at least 0.3: 70% of 10,000 parallel rays, within 3 sigma (1.4%), and the same rays
+// again for the same ray. Shadow rays agree with closest hits.
+TEST(EmbreeScene, AlphaCutsSurfacesOutPerRay) {
+  auto constant = [](float a) { return std::make_shared<ConstantTexture>(RGB(a)); };
+  EmbreeScene hidden({{triangle(), nullptr, {}, false, constant(0)},
+                      {sphere(Transform()), nullptr, {}, false, constant(0)}},
+                     {}, {});
+  EXPECT_FALSE(hidden.intersect(Ray{{0.25f, 0.25f, -2}, {0, 0, 1}}));
+  EXPECT_FALSE(hidden.occluded(Ray{{0.25f, 0.25f, -2}, {0, 0, 1}, 10}));
+
+  EmbreeScene scene({{triangle(), kMaterial, {}, false, constant(0.3f)}}, {}, {});
+  int through = 0, agree = 0;
+  const int n = 10000;
+  for (int i = 0; i < n; ++i) {
+    Ray ray{{0.1f + 0.5f * float(i % 100) / 100, 0.1f + 0.3f * float(i / 100) / 100, -1},
+            {0, 0, 1}, 2};
+    bool hit = scene.intersect(ray).has_value();
+    through += !hit;
+    agree += hit == scene.occluded(ray) && hit == scene.intersect(ray).has_value();
+  }
+  EXPECT_NEAR(double(through) / n, 0.7, 3 * std::sqrt(0.21 / n));
+  EXPECT_EQ(agree, n);
 }
 
 TEST(EmbreeScene, UnknownObjectIsAnError) {

@@ -266,7 +266,7 @@ TEST(Quadrics, ParameterErrorsPointAtTheParameter) {
   EXPECT_EQ(test::scene_error([] { make_shape("cylinder", {number_param(ParamType::Float, "height", {1}, 8)}); }),
             "s.pbrt:8:5: error: unknown parameter 'height' for shape 'cylinder'; valid "
             "parameters: \"float radius\", \"float zmin\", \"float zmax\", \"float phimax\", "
-            "\"bool onesided\"");
+            "\"float texture alpha\", \"bool onesided\"");
 }
 
 }  // namespace

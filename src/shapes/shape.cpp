@@ -6,8 +6,11 @@ namespace entropic {
 
 ShapeRegistry& shape_registry() {
   static ShapeRegistry registry(
-      "shape", {{"onesided", "bool", "false",
-                 "entropic: invisible from the back of the geometric normal (MGF sides 1)"}});
+      "shape",
+      {{"alpha", "float texture", "1",
+        "cut-out opacity: 0 is invisible, a fraction lets that share of rays through"},
+       {"onesided", "bool", "false",
+        "entropic: invisible from the back of the geometric normal (MGF sides 1)"}});
   return registry;
 }
 

@@ -94,10 +94,10 @@ struct ShapeContext {
 };
 
 using ShapeRegistry = Registry<std::vector<std::shared_ptr<Geometry>>, ShapeContext>;
-// Every shape also takes "bool onesided" (entropic's extension of pbrt-v4): invisible to rays
-// that arrive at the back of its geometric normal, as MGF's `sides 1` asks.
+// Every shape also takes pbrt-v4's "alpha" and "bool onesided" (entropic's extension:
+// invisible to rays that arrive at the back of its geometric normal, as MGF's `sides 1` asks).
+// The scene builder reads both; shape plugins ignore them.
 ShapeRegistry& shape_registry();
-// The "onesided" parameter of a Shape directive (read by the scene builder, not the plugin).
 bool shape_is_one_sided(const ParamDict& params);
 
 }  // namespace entropic
