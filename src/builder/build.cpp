@@ -99,9 +99,6 @@ std::shared_ptr<const Texture> shape_alpha(const ShapeEntity& s, const NamedText
   if (!s.params.find("alpha")) return nullptr;
   auto alpha = get_float_texture(s.params, "alpha", 1, textures);
   if (alpha->is_constant() && alpha->evaluate_float({}) >= 1) return nullptr;
-  if (s.area_light >= 0)
-    warn(s.loc, "\"alpha\" cuts the shape out for rays, but its area light still emits "
-                "everywhere");
   return alpha;
 }
 
@@ -119,7 +116,7 @@ void add_shape(const SceneDescription& d, const ShapeEntity& s, const NamedTextu
     if (s.area_light >= 0 && lights) {
       const SceneEntity& al = d.area_lights.at(s.area_light);
       for (size_t i = 0; i < g->primitive_count(); ++i) {
-        AreaLightContext actx{g, int(i), s.object_to_world, d.search_directory};
+        AreaLightContext actx{g, int(i), s.object_to_world, d.search_directory, alpha};
         auto light = area_light_registry().create(al.name, al.params, actx, al.loc);
         prim.area_lights.push_back(light.get());
         lights->push_back(std::move(light));

@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "lights/light.h"
 #include "lights/test_support.h"
 #include "shapes/shape.h"
@@ -79,9 +81,11 @@ std::shared_ptr<const TestQuads> ceiling() {
 }
 
 std::shared_ptr<Light> make_area_light(std::shared_ptr<const Geometry> g, int prim,
-                                       std::vector<Parameter> params) {
+                                       std::vector<Parameter> params,
+                                       std::shared_ptr<const Texture> alpha = nullptr) {
   ParamDict dict(std::move(params));
-  return area_light_registry().create("diffuse", dict, AreaLightContext{g, prim, {}, ""}, {});
+  return area_light_registry().create("diffuse", dict,
+                                      AreaLightContext{g, prim, {}, "", std::move(alpha)}, {});
 }
 
 LightSampleContext at(const Point3& p, const Normal3& n = {}) { return {p, n, n}; }
@@ -144,6 +148,23 @@ TEST(DiffuseAreaLight, EmitsOnTheNormalSideUnlessTwoSided) {
   EXPECT_NEAR(one->phi().r, 4 * kPi, 1e-5);
   EXPECT_NEAR(two->phi().r, 8 * kPi, 1e-5);
   EXPECT_EQ(one->pdf_li(at({0, 0, 0}), {0, 0, 1}, nullptr), 0);
+}
+
+// Alpha 0 cuts the emission out everywhere (and with it every light sample); alpha 0.25
+// keeps it at a quarter of the surface's points: 2,500 of 10,000 on a grid, within 3 sigma.
+TEST(DiffuseAreaLight, EmitsOnlyWhereAlphaKeepsTheSurface) {
+  auto quad = ceiling();
+  auto cut = make_area_light(quad, 0, {}, std::make_shared<ConstantTexture>(RGB(0)));
+  EXPECT_EQ(cut->L({0, 0, 1}, {0, 0, -1}, {0.5f, 0.5f}, {0, 0, -1}), RGB(0));
+  EXPECT_FALSE(cut->sample_li(at({0, 0, 0}), {0.5f, 0.5f}));
+  auto quarter = make_area_light(quad, 0, {}, std::make_shared<ConstantTexture>(RGB(0.25f)));
+  int lit = 0;
+  for (int i = 0; i < 100; ++i)
+    for (int j = 0; j < 100; ++j) {
+      Point3 p(-1 + 0.02f * float(i), -1 + 0.02f * float(j), 1);
+      lit += quarter->L(p, {0, 0, -1}, {}, {0, 0, -1}) == RGB(1);
+    }
+  EXPECT_NEAR(lit, 2500, 3 * std::sqrt(10000 * 0.25 * 0.75));
 }
 
 TEST(DiffuseAreaLight, PowerIsSharedByAllPrimitivesOfTheShape) {

@@ -1,9 +1,10 @@
 // "diffuse" area light: constant radiance leaving one primitive of an emitting shape
-// (pbrt-v4's DiffuseAreaLight). pbrt-v4's "filename" (image-textured emission) and alpha
-// cut-outs are not supported.
+// (pbrt-v4's DiffuseAreaLight), nothing where the shape's alpha cuts it out. pbrt-v4's
+// "filename" (image-textured emission) is not supported.
 #include <mutex>
 
 #include "core/math.h"
+#include "core/rng.h"
 #include "lights/emission.h"
 #include "lights/light.h"
 #include "shapes/shape.h"
@@ -14,8 +15,12 @@ namespace {
 class DiffuseAreaLight final : public Light {
  public:
   DiffuseAreaLight(std::shared_ptr<const Geometry> geometry, int primitive, const RGB& L,
-                   bool two_sided)
-      : geometry_(std::move(geometry)), primitive_(primitive), L_(L), two_sided_(two_sided) {}
+                   bool two_sided, std::shared_ptr<const Texture> alpha)
+      : geometry_(std::move(geometry)),
+        primitive_(primitive),
+        L_(L),
+        two_sided_(two_sided),
+        alpha_(std::move(alpha)) {}
 
   LightType type() const override { return LightType::Area; }
 
@@ -25,8 +30,9 @@ class DiffuseAreaLight final : public Light {
 
   // Emission leaves the side the surface normal points to (ReverseOrientation is already in
   // the normal), or both sides.
-  RGB L(const Point3&, const Normal3& n, Point2, const Vec3& w) const override {
+  RGB L(const Point3& p, const Normal3& n, Point2 uv, const Vec3& w) const override {
     if (!two_sided_ && dot(n, w) < 0) return RGB(0);
+    if (alpha_ && masked(p, n, uv)) return RGB(0);
     return L_;
   }
 
@@ -48,10 +54,19 @@ class DiffuseAreaLight final : public Light {
   }
 
  private:
+  // pbrt-v4's alpha masking of emission: cut out where alpha is 0; where it is a fraction,
+  // at that share of the surface's points, chosen by a hash of the point.
+  bool masked(const Point3& p, const Normal3& n, Point2 uv) const {
+    float a = alpha_->evaluate_float({p, n, uv});
+    if (a >= 1) return false;
+    return a <= 0 || hash_float(p, n) >= a;
+  }
+
   std::shared_ptr<const Geometry> geometry_;
   int primitive_;
   RGB L_;  // scale included
   bool two_sided_;
+  std::shared_ptr<const Texture> alpha_;
 };
 
 // The area of all primitives of a shape. The scene creates the lights of one shape's primitives
@@ -86,7 +101,8 @@ const Registrar kRegistrar(
         float k_e = (two_sided ? 2 : 1) * kPi * shape_area(ctx.geometry);
         L *= target_scale(params, "power", k_e * L.luminance());
       }
-      return std::make_shared<DiffuseAreaLight>(ctx.geometry, ctx.primitive, L, two_sided);
+      return std::make_shared<DiffuseAreaLight>(ctx.geometry, ctx.primitive, L, two_sided,
+                                                ctx.alpha);
     });
 
 }  // namespace

@@ -10,6 +10,7 @@
 #include "core/registry.h"
 #include "core/rgb.h"
 #include "core/transform.h"
+#include "textures/texture.h"
 
 namespace entropic {
 
@@ -67,6 +68,7 @@ struct AreaLightContext {
   int primitive = 0;
   Transform object_to_world;
   std::string search_directory;
+  std::shared_ptr<const Texture> alpha = nullptr;  // the shape's cut-out; null: opaque
 };
 
 using AreaLightRegistry = Registry<std::shared_ptr<Light>, AreaLightContext>;
