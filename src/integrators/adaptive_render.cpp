@@ -216,28 +216,36 @@ void AdaptiveRenderer::run_batch() {
   first_pass();
   long long spent = (long long)pixel_count_ * s_.initial_samples;
   const long long total = budget();
+  const bool budgeted = s_.target_spp > 0;
+  // The pixels that may get more samples, and every pixel's value, kept up to date after each
+  // round for the pixels it sampled (a scan of all pixel states per round would be serial
+  // work that grows with the image). With a budget, the candidates' order is arbitrary: the
+  // priority is a total order, so the chosen pixels, and the image, do not depend on it.
+  auto wants = [&](const PixelState& st) {
+    return (budgeted || st.value >= s_.epsilon) && st.spp < s_.max_spp;
+  };
+  std::vector<int> candidates;
+  std::vector<float> values(static_cast<size_t>(pixel_count_));
+  for (int i = 0; i < pixel_count_; ++i) {
+    values[size_t(i)] = states_[size_t(i)].value;
+    if (wants(states_[size_t(i)])) candidates.push_back(i);
+  }
   std::vector<int> round;
   std::vector<int> counts(size_t(pixel_count_), 0);
-  std::vector<float> values(static_cast<size_t>(pixel_count_));
   for (;;) {
-    round.clear();
-    for (int i = 0; i < pixel_count_; ++i) {
-      const PixelState& st = states_[size_t(i)];
-      values[size_t(i)] = st.value;
-      bool wants = s_.target_spp > 0 || st.value >= s_.epsilon;
-      if (wants && st.spp < s_.max_spp) round.push_back(i);
-    }
-    if (s_.target_spp > 0) {
+    size_t k = candidates.size();
+    if (budgeted) {
       // The budget in priority order: the highest values get the next batches.
       long long remaining = total - spent;
       if (remaining <= 0) break;
-      size_t k = std::min<size_t>(
-          {round.size(), size_t((remaining + s_.batch_samples - 1) / s_.batch_samples),
+      k = std::min<size_t>(
+          {k, size_t((remaining + s_.batch_samples - 1) / s_.batch_samples),
            size_t(std::max(1, pixel_count_ / kRoundFraction))});
-      std::nth_element(round.begin(), round.begin() + long(k), round.end(), HigherValue{values});
-      round.resize(k);
-      std::sort(round.begin(), round.end(), HigherValue{values});
-      for (int i : round) {
+      std::nth_element(candidates.begin(), candidates.begin() + long(k), candidates.end(),
+                       HigherValue{values});
+      std::sort(candidates.begin(), candidates.begin() + long(k), HigherValue{values});
+      for (size_t c = 0; c < k; ++c) {
+        const int i = candidates[c];
         int n = int(std::min<long long>(
             {s_.batch_samples, s_.max_spp - states_[size_t(i)].spp, remaining}));
         counts[size_t(i)] = n;
@@ -245,13 +253,19 @@ void AdaptiveRenderer::run_batch() {
         spent += n;
       }
     } else {
-      for (int i : round)
+      for (int i : candidates)
         counts[size_t(i)] = std::min(s_.batch_samples, s_.max_spp - states_[size_t(i)].spp);
     }
+    round.assign(candidates.begin(), candidates.begin() + long(k));
     std::erase_if(round, [&](int i) { return counts[size_t(i)] == 0; });
     if (round.empty()) break;
     std::sort(round.begin(), round.end());  // neighbours together, for coherent rays
-    parallel(round, [&](Worker& w, int i) { add_samples(w, i, counts[size_t(i)]); });
+    parallel(round, [&](Worker& w, int i) {
+      add_samples(w, i, counts[size_t(i)]);
+      values[size_t(i)] = states_[size_t(i)].value;
+    });
+    for (int i : round) counts[size_t(i)] = 0;
+    std::erase_if(candidates, [&](int i) { return !wants(states_[size_t(i)]); });
   }
   finish_summaries([&](int i) { return states_[size_t(i)].value; });
 }
