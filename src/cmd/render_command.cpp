@@ -114,7 +114,8 @@ int run_render(const RenderArgs& args) {
 CLI::App* add_render_command(CLI::App& app, std::function<int()>& run) {
   auto args = std::make_shared<RenderArgs>();
   CLI::App* cmd = app.add_subcommand("render", "Render a pbrt-v4 (or MGF) scene file");
-  cmd->add_option("scene", args->scene, "scene file (.pbrt, or .mgf with a default camera)")->required();
+  cmd->add_option("scene", args->scene, "scene file (.pbrt, or .mgf with a default camera)")
+      ->required();
   cmd->add_option("--outfile,-o", args->outfiles,
                   "output image(s); the extension picks the format (.exr float, .png sRGB). "
                   "Repeat to write several")->take_all();

@@ -264,7 +264,6 @@ void AdaptiveRenderer::run_batch() {
       add_samples(w, i, counts[size_t(i)]);
       values[size_t(i)] = states_[size_t(i)].value;
     });
-    for (int i : round) counts[size_t(i)] = 0;
     std::erase_if(candidates, [&](int i) { return !wants(states_[size_t(i)]); });
   }
   finish_summaries([&](int i) { return states_[size_t(i)].value; });

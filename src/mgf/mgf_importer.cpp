@@ -6,28 +6,24 @@
 
 namespace entropic {
 
-MgfView default_mgf_view(const Bounds3& bounds, float fov) {
-  MgfView view;
-  view.fov = fov;
+ImportOptions::LookAt default_mgf_view(const Bounds3& bounds, float fov) {
   Point3 c;
   float r;
   bounds.bounding_sphere(&c, &r);
   if (bounds.empty()) c = Point3(), r = 1;
-  float distance = std::max(r, 1e-3f) / std::sin(radians(view.fov / 2)) * 1.05f;
-  view.look = c;
-  view.eye = c + normalize(Vec3(1, -2, 1)) * distance;
-  view.up = Vec3(0, 0, 1);
-  return view;
+  float distance = std::max(r, 1e-3f) / std::sin(radians(fov / 2)) * 1.05f;
+  return {c + normalize(Vec3(1, -2, 1)) * distance, c, Vec3(0, 0, 1)};
 }
 
-void emit_mgf_camera(const MgfView& v, ParserTarget& target, const FileLoc& loc) {
+void emit_mgf_camera(const ImportOptions::LookAt& v, float fov, ParserTarget& target,
+                     const FileLoc& loc) {
   // The flip comes first so that it acts in camera space: after LookAt it would mirror the
   // world about x = 0 and lose every scene not symmetric about that plane.
   target.scale(-1, 1, 1, loc);
   target.look_at(v.eye.x, v.eye.y, v.eye.z, v.look.x, v.look.y, v.look.z, v.up.x, v.up.y, v.up.z,
                  loc);
   target.camera("perspective",
-                ParamDict({Parameter{ParamType::Float, "fov", {v.fov}, {}, {}, loc, false}}, loc),
+                ParamDict({Parameter{ParamType::Float, "fov", {fov}, {}, {}, loc, false}}, loc),
                 loc);
 }
 
@@ -70,9 +66,8 @@ void import_mgf(const std::string& path, ParserTarget& target, const FileLoc& lo
   if (loc.line == 0 && !loc.file) {  // the main file: it needs a camera and a world
     FileLoc at{source_file(path), 0, 0};
     float fov = options.fov.value_or(45);
-    MgfView view = default_mgf_view(scene.bounds, fov);
-    if (const auto& l = options.look_at) view = MgfView{l->eye, l->look, l->up, fov};
-    emit_mgf_camera(view, target, at);
+    emit_mgf_camera(options.look_at ? *options.look_at : default_mgf_view(scene.bounds, fov), fov,
+                    target, at);
     target.world_begin(at);
   }
   emit_mgf_scene(scene, target);

@@ -12,17 +12,9 @@
 
 namespace entropic {
 
-// A perspective camera: Scale -1 1 1 then pbrt's LookAt (MGF is right-handed; the scale, in
-// camera space, keeps the image unmirrored), and the "fov" parameter.
-struct MgfView {
-  Point3 eye, look;
-  Vec3 up;
-  float fov = 45;
-};
-
 // A view of the whole bounding box from the front right, above (MGF's +Z is up): the bounding
-// sphere fits the image's shorter side.
-MgfView default_mgf_view(const Bounds3& bounds, float fov = 45);
+// sphere fits the image's shorter side at a field of view of `fov` degrees.
+ImportOptions::LookAt default_mgf_view(const Bounds3& bounds, float fov = 45);
 
 // Reads `path` and calls `target` for it: per mesh, AttributeBegin, AreaLightSource (emitters),
 // Material, Shape "trianglemesh", AttributeEnd. As the main file (`loc` without a position) it
@@ -33,6 +25,9 @@ void import_mgf(const std::string& path, ParserTarget& target, const FileLoc& lo
 
 // The directives for an MGF scene already read.
 void emit_mgf_scene(const MgfScene& scene, ParserTarget& target);
-void emit_mgf_camera(const MgfView& view, ParserTarget& target, const FileLoc& loc);
+// A perspective camera: Scale -1 1 1 then pbrt's LookAt (MGF is right-handed; the scale, in
+// camera space, keeps the image unmirrored), and the "fov" parameter.
+void emit_mgf_camera(const ImportOptions::LookAt& view, float fov, ParserTarget& target,
+                     const FileLoc& loc);
 
 }  // namespace entropic
