@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "builder/cli_parameter.h"
+#include "builder/integrator_overrides.h"
 #include "criteria/criterion.h"
 #include "samplers/sampler.h"
 
@@ -42,13 +43,6 @@ SppParams spp_params(const SceneEntity& sampler) {
   return SppParams::PixelSamples;
 }
 
-const ParamSpec* declared(const PluginInfo* info, const std::string& name) {
-  if (!info) return nullptr;
-  for (const ParamSpec& spec : info->params)
-    if (spec.name == name) return &spec;
-  return nullptr;
-}
-
 // The stratified sampler has no pixelsamples: split a count into the most square xsamples x
 // ysamples with the same product, as pbrt-v4 does for its --spp flag.
 void set_stratified_spp(ParamDict& params, int spp) {
@@ -83,7 +77,7 @@ void set_spp(SceneEntity& sampler, float spp) {
 float target_spp(const SceneEntity& sampler) {
   if (const Parameter* p = numeric(sampler.params, "targetspp")) return float(p->numbers[0]);
   if (sampler.params.has("threshold")) return 0;
-  const ParamSpec* spec = declared(sampler_registry().info(sampler.name), "targetspp");
+  const ParamSpec* spec = declared_param(sampler_registry().info(sampler.name), "targetspp");
   return spec && !spec->default_value.empty() ? std::stof(spec->default_value) : 0;
 }
 
@@ -112,13 +106,13 @@ void switch_sampler(SceneEntity& sampler, const std::string& name) {
   std::string old_name = sampler.name;
   std::vector<Parameter> kept;
   for (const Parameter& p : sampler.params.parameters()) {
-    const ParamSpec* spec = declared(info, p.name);
+    const ParamSpec* spec = declared_param(info, p.name);
     if (spec && spec->type == param_type_name(p.type)) kept.push_back(p);
   }
   sampler.params = ParamDict(std::move(kept), sampler.params.loc());
   sampler.name = name;
   if (spp > 0) set_spp(sampler, spp);
-  if (!old_name.empty() && declared(info, "base") && !is_adaptive(old_name))
+  if (!old_name.empty() && declared_param(info, "base") && !is_adaptive(old_name))
     sampler.params.set_string("base", old_name);
 }
 
@@ -133,7 +127,7 @@ void switch_criterion(SceneEntity& sampler, const std::string& name) {
   const PluginInfo* adaptive = sampler_registry().info(sampler.name);
   std::vector<Parameter> kept;
   for (const Parameter& p : sampler.params.parameters())
-    if (declared(adaptive, p.name) || declared(criterion, p.name)) kept.push_back(p);
+    if (declared_param(adaptive, p.name) || declared_param(criterion, p.name)) kept.push_back(p);
   sampler.params = ParamDict(std::move(kept), sampler.params.loc());
   sampler.params.set_string("criterion", name);
 }
@@ -182,8 +176,6 @@ void apply_sampler_overrides(SceneEntity& sampler, const SceneOverrides& o) {
   if (o.quick && spp) spp = std::max(1.0f, std::floor(*spp / 16));
   if (spp) set_spp(sampler, *spp);
 
-  for (const ParamOverride& p : o.sampler_params)
-    sampler.params.set(parse_cli_parameter(p.declaration, p.values));
   if (o.seed) sampler.params.set_int("seed", *o.seed);
 }
 
@@ -220,6 +212,8 @@ int requested_spp(const SceneDescription& d) { return int(std::lround(requested_
 void apply_overrides(SceneDescription& d, const SceneOverrides& o) {
   apply_sampler_overrides(d.sampler, o);
   apply_film_overrides(d, o);
+  apply_integrator_overrides(d.integrator, o);
+  apply_param_overrides(d, o.params);
 }
 
 }  // namespace entropic

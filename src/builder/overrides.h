@@ -34,8 +34,21 @@ struct SceneOverrides {
   // the parameters that were forwarded to the old one and that the new one does not declare.
   std::optional<std::string> criterion, scheme;
   std::optional<float> threshold, targetspp;
-  std::vector<ParamOverride> sampler_params;  // applied last, as given
+  // --param: applied last, as given, to the sampler and/or the integrator, whichever
+  // declares the name (the radiosity integrator's oracle counts as the integrator); to the
+  // sampler if neither does, which then reports the unknown parameter.
+  std::vector<ParamOverride> params;
   bool maps = false;  // the film's "bool writemaps": sampling-density and criterion maps
+
+  // Another integrator plugin: parameters the new one declares with the same type survive.
+  std::optional<std::string> integrator;
+  // The radiosity integrator's "string solver", "string oracle", oracle "integer lines",
+  // "integer rays", "float epsilon" and "integer targetelements" (epsilon and targetelements
+  // replace each other). A new oracle drops the parameters forwarded to the old one that it
+  // does not declare.
+  std::optional<std::string> solver, oracle;
+  std::optional<int> lines, rays, targetelements;
+  std::optional<float> epsilon;
 };
 
 // Throws SceneError if an override is out of range or does not apply to the scene's sampler.

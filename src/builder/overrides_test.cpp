@@ -162,7 +162,7 @@ TEST(Overrides, SppAndQuickOfAnAdaptiveSamplerChangeItsTarget) {
 TEST(Overrides, ParamIsTypedAsInAScene) {
   SceneDescription d = scene_with("Sampler \"adaptive\"");
   SceneOverrides o;
-  o.sampler_params = {{"integer maxspp", {"256"}},
+  o.params = {{"integer maxspp", {"256"}},
                       {"float threshold", {"-1e-2"}},
                       {"string base", {"halton"}},
                       {"bool flag", {"true", "false"}},
@@ -181,7 +181,7 @@ TEST(Overrides, BadParamsAreErrors) {
   SceneDescription d = scene_with("Sampler \"adaptive\"");
   auto error = [&](const std::string& decl, std::vector<std::string> values) {
     SceneOverrides o;
-    o.sampler_params = {{decl, std::move(values)}};
+    o.params = {{decl, std::move(values)}};
     return error_of(d, o);
   };
   EXPECT_EQ(error("flaot x", {"1"}),

@@ -28,6 +28,11 @@ struct RenderArgs {
   std::optional<float> threshold, targetspp;
   std::vector<std::vector<std::string>> params;  // one "type name" value... per --param
   bool maps = false;
+  // Integrator sweeps (builder/integrator_overrides.h).
+  std::optional<std::string> integrator, solver, oracle;
+  std::optional<int> lines, rays, targetelements;
+  std::optional<float> epsilon;
+  std::string export_mesh;
   ImportOptions import;  // for MGF scenes
 };
 
@@ -71,15 +76,26 @@ int run_render(const RenderArgs& args) {
   o.threshold = args.threshold;
   o.targetspp = args.targetspp;
   for (const auto& words : args.params)
-    o.sampler_params.push_back({words.front(), {words.begin() + 1, words.end()}});
+    o.params.push_back({words.front(), {words.begin() + 1, words.end()}});
   o.maps = args.maps;
+  o.integrator = args.integrator;
+  o.solver = args.solver;
+  o.oracle = args.oracle;
+  o.lines = args.lines;
+  o.rays = args.rays;
+  o.targetelements = args.targetelements;
+  o.epsilon = args.epsilon;
   apply_overrides(description, o);
 
   BuiltScene built = build_scene(description);
   double load_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
+  if (!args.export_mesh.empty() && !built.integrator->exports_mesh())
+    throw_error(FileLoc{}, "--export-mesh needs an integrator that meshes the scene "
+                "(--integrator radiosity)");
   RenderOptions options;
   options.quiet = args.quiet;
+  options.export_mesh = args.export_mesh;
   RenderStats stats = built.integrator->render(built.scene, options);
 
   std::vector<std::string> files = args.outfiles;
@@ -90,16 +106,19 @@ int run_render(const RenderArgs& args) {
   double spp = b.area() > 0 ? double(stats.camera_samples) / b.area() : 0;
   double seconds = std::max(stats.seconds, 1e-9);
   bool adaptive = built.scene.sampler->adaptive() != nullptr;
+  std::string method = stats.method_summary.empty() ? "" : "; " + stats.method_summary;
   fmt::print(stderr, "entropic: {}x{} px, {}, {:.2f} s render + {:.2f} s load, {}samples/s, "
-             "{}rays/s -> {}\n",
+             "{}rays/s{} -> {}\n",
              b.width(), b.height(), spp_summary(stats, spp, adaptive), stats.seconds, load_seconds,
              si_rate(stats.camera_samples / seconds),
-             si_rate((stats.rays + stats.shadow_rays) / seconds), fmt::join(files, ", "));
+             si_rate((stats.rays + stats.shadow_rays) / seconds), method, fmt::join(files, ", "));
   if (args.stats)
     fmt::print(stderr,
                "statistics:\n  camera samples   {}\n  closest-hit rays {}\n  shadow rays      {}\n"
                "  rejected samples {} (NaN, infinite or negative radiance)\n",
                stats.camera_samples, stats.rays, stats.shadow_rays, stats.rejected_samples);
+  if (args.stats)
+    for (const std::string& line : stats.method_details) fmt::print(stderr, "  {}\n", line);
   if (args.stats && adaptive)
     fmt::print(stderr,
                "  samples/pixel    min {} avg {:.3f} max {}\n"
@@ -138,12 +157,26 @@ CLI::App* add_render_command(CLI::App& app, std::function<int()>& run) {
   cmd->add_option("--targetspp", args->targetspp,
                   "adaptive sampler: average samples per pixel to reach (replaces threshold)");
   cmd->add_option("--param", args->params,
-                  "a Sampler parameter, typed as in a scene file: --param \"float threshold\" 0.01; "
-                  "repeatable; its values run to the next option, so give the scene file first")
+                  "a Sampler or Integrator parameter (whichever declares it), typed as in a scene "
+                  "file: --param \"float threshold\" 0.01; repeatable; its values run to the next "
+                  "option, so give the scene file first")
       ->expected(2, -1)
       ->allow_extra_args();
   cmd->add_flag("--maps", args->maps,
                 "also write the film's sampling-density and criterion maps (\"bool writemaps\")");
+  cmd->add_option("--integrator", args->integrator,
+                  "another Integrator plugin; keeps the parameters it declares with the same type");
+  cmd->add_option("--solver", args->solver, "radiosity: solver (stochastic)");
+  cmd->add_option("--oracle", args->oracle,
+                  "radiosity: refinement oracle (entropic --list-plugins lists them)");
+  cmd->add_option("--lines", args->lines, "radiosity: the oracle's random lines per link");
+  cmd->add_option("--rays", args->rays, "radiosity: power-distribution rays");
+  cmd->add_option("--epsilon", args->epsilon,
+                  "radiosity: oracle threshold (replaces targetelements)");
+  cmd->add_option("--targetelements", args->targetelements,
+                  "radiosity: leaf elements to end with (replaces epsilon)");
+  cmd->add_option("--export-mesh", args->export_mesh,
+                  "radiosity: write the leaf elements with their radiosity as a binary PLY file");
   cmd->add_flag("--stats", args->stats, "print render statistics");
   cmd->add_flag("--quiet,-q", args->quiet, "no progress output");
   add_import_options(cmd, args->import);

@@ -1,6 +1,8 @@
 // Rays and the description of a ray-surface hit that shading, lights and integrators share.
 #pragma once
 
+#include <cstdint>
+
 #include "core/math.h"
 
 namespace entropic {
@@ -25,6 +27,10 @@ struct SurfaceInteraction {
   Vec3 wo;               // unit direction back towards the ray origin
   const Material* material = nullptr;   // null only for surfaces with no material at all
   const Light* area_light = nullptr;    // the emitter of this primitive, if it has one
+  // Which primitive was hit: the index of its geometry among the scene's world primitives
+  // and of the primitive in that geometry (for integrators that keep data per primitive,
+  // such as radiosity's patches). Inside an instance, the instance's own indices.
+  uint32_t geometry_index = 0, primitive_index = 0;
 
   // A ray leaving the surface towards `w`, offset along the geometric normal so that it does
   // not hit the surface it starts on. The offset scales with the magnitude of the position.

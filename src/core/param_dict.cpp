@@ -11,6 +11,13 @@
 
 namespace entropic {
 
+const ParamSpec* declared_param(const PluginInfo* info, const std::string& name) {
+  if (!info) return nullptr;
+  for (const ParamSpec& spec : info->params)
+    if (spec.name == name) return &spec;
+  return nullptr;
+}
+
 std::optional<ParamType> parse_param_type(const std::string& n) {
   if (n == "integer") return ParamType::Integer;
   if (n == "float") return ParamType::Float;

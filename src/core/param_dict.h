@@ -47,6 +47,9 @@ struct PluginInfo {
   std::vector<ParamSpec> params;
 };
 
+// The parameter `name` that plugin `info` declares; null if it does not (or info is null).
+const ParamSpec* declared_param(const PluginInfo* info, const std::string& name);
+
 class ParamDict {
  public:
   ParamDict() = default;

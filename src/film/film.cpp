@@ -98,10 +98,15 @@ Image Film::image() const {
   return image;
 }
 
+void Film::add_picture(std::string name, Image picture) {
+  pictures_.emplace_back(std::move(name), std::move(picture));
+}
+
 void Film::write_maps(const std::string& image_filename) const {
   const Bounds2i& b = settings_.pixel_bounds;
   std::filesystem::path stem(image_filename);
   stem.replace_extension();
+  for (const auto& [name, picture] : pictures_) write_image(stem.string() + "." + name + ".png", picture);
   std::vector<float> values(pixels_.size());
   for (size_t c = 0; c < extra_names_.size(); ++c) {
     for (size_t i = 0; i < pixels_.size(); ++i) values[i] = extra_[i * extra_names_.size() + c];
@@ -117,7 +122,7 @@ void Film::write(const std::vector<std::string>& filenames) const {
   std::set<std::string> map_stems;  // out.exr and out.png share out.spp.png
   for (const std::string& f : targets) {
     write_image(f, img);
-    if (settings_.write_maps && !extra_names_.empty() &&
+    if (settings_.write_maps && !(extra_names_.empty() && pictures_.empty()) &&
         map_stems.insert(std::filesystem::path(f).replace_extension().string()).second)
       write_maps(f);
   }

@@ -51,6 +51,9 @@ class Film {
   const std::vector<std::string>& extra_channels() const { return extra_names_; }
   void set_channel(Point2i pixel, int channel, float value);
   float channel(Point2i pixel, int channel) const;
+  // A picture an integrator made of the render (the radiosity mesh), the size of
+  // pixel_bounds(), written as "out.<name>.png" beside the image if settings().write_maps.
+  void add_picture(std::string name, Image picture);
   // The filtered estimate of a pixel so far.
   RGB pixel_rgb(Point2i pixel) const;
   // Number of samples a pixel received.
@@ -77,6 +80,7 @@ class Film {
   std::vector<Pixel> pixels_;
   std::vector<std::string> extra_names_;
   std::vector<float> extra_;  // pixel-major, extra_names_.size() values per pixel
+  std::vector<std::pair<std::string, Image>> pictures_;
 };
 
 struct FilmContext {

@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "core/registry.h"
 
@@ -13,6 +14,7 @@ struct Scene;
 
 struct RenderOptions {
   bool quiet = false;  // no progress output
+  std::string export_mesh = {};  // radiosity: write the leaf elements to this PLY file
 };
 
 // What a render did, for the summary line and --stats.
@@ -28,12 +30,18 @@ struct RenderStats {
   // Adaptive sampling: thread-seconds spent evaluating the criterion, out of all the
   // thread-seconds spent on pixels; criterion_seconds / pixel_seconds is its share.
   double criterion_seconds = 0, pixel_seconds = 0;
+  // What an integrator that computes a solution before the pixels (radiosity) adds to the
+  // summary line, and its lines for --stats.
+  std::string method_summary;
+  std::vector<std::string> method_details;
 };
 
 class Integrator {
  public:
   virtual ~Integrator() = default;
   virtual RenderStats render(Scene& scene, const RenderOptions& options) = 0;
+  // Whether render() honours RenderOptions::export_mesh.
+  virtual bool exports_mesh() const { return false; }
 };
 
 struct IntegratorContext {};

@@ -292,6 +292,8 @@ std::optional<SurfaceInteraction> EmbreeScene::intersect(const Ray& ray) const {
   }
   si.t = hit.t;
   si.wo = -normalize(ray.d);
+  si.geometry_index = rh.hit.geomID;
+  si.primitive_index = rh.hit.primID;
   si.material = primitive->material;
   si.area_light = primitive->area_lights.empty() ? nullptr : primitive->area_lights[prim];
   return si;
@@ -318,5 +320,14 @@ bool EmbreeScene::occluded(const Ray& ray) const {
 }
 
 Bounds3 EmbreeScene::bounds() const { return impl_->bounds; }
+
+std::vector<PlacedPrimitive> EmbreeScene::placed_primitives() const {
+  std::vector<PlacedPrimitive> placed;
+  for (const Primitive& p : impl_->world_primitives) placed.push_back({&p, Transform()});
+  for (const Impl::Placement& placement : impl_->placements)
+    for (const Primitive& p : placement.definition->primitives)
+      placed.push_back({&p, placement.instance_to_world});
+  return placed;
+}
 
 }  // namespace entropic

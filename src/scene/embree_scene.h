@@ -25,6 +25,13 @@ struct Primitive {
   // below a (so a = 0 is never hit, and a ray meets the same surface every time). Null:
   // opaque. Evaluated in the geometry's own space (instance space inside an instance).
   std::shared_ptr<const Texture> alpha = nullptr;
+  FileLoc loc = {};  // the Shape directive, for messages about the primitive after the build
+};
+
+// A primitive with where it sits: instanced ones are in instance space.
+struct PlacedPrimitive {
+  const Primitive* primitive;
+  Transform to_world;  // identity for world primitives
 };
 
 struct InstancePlacement {
@@ -48,6 +55,8 @@ class EmbreeScene {
   // True if anything blocks the segment t in (0, ray.tmax).
   bool occluded(const Ray& ray) const;
   Bounds3 bounds() const;
+  // Every primitive of the scene, world primitives first, then each instance placement's.
+  std::vector<PlacedPrimitive> placed_primitives() const;
 
  private:
   struct Impl;

@@ -1,0 +1,99 @@
+// Radiosity's input: the scene's surfaces as planar patches (triangles and convex quads), each
+// with one diffuse reflectance and one emitted radiosity, and an Embree scene of them that
+// every radiosity ray query uses (form-factor visibility, power shooting, camera rays), so
+// that what is meshed is exactly what is seen.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "core/interaction.h"
+#include "core/rgb.h"
+#include "scene/embree_scene.h"
+
+namespace entropic {
+
+struct Scene;
+class Material;
+
+struct Patch {
+  // Counter-clockwise seen from the front (the side `normal` points to); corners[3] is unused
+  // for triangles.
+  std::array<Point3, 4> corners;
+  int corner_count = 3;
+  Normal3 normal;
+  float area = 0;
+  RGB reflectance;  // diffuse reflectance rho
+  RGB emission;     // emitted radiosity E = pi L_e (a diffuse emitter)
+  // The patch on the other side of the same polygon (surfaces that are not one-sided
+  // reflect on both sides, and each side has its own radiosity), or -1.
+  int twin = -1;
+
+  Point3 centre() const;
+  // The point at patch coordinates (a, b): bilinear (s, t) for quads, barycentrics (b1, b2)
+  // of corners 1 and 2 for triangles.
+  Point3 point(float a, float b) const;
+  // The patch coordinates of a point on (or next to) the patch plane.
+  std::array<float, 2> coordinates(const Point3& p) const;
+};
+
+struct PatchOptions {
+  int divisions = 8;  // analytic shapes (spheres, disks, ...) become divisions^2 cells
+};
+
+// What meshing the scene met; counted, never fatal.
+struct PatchStats {
+  size_t quads = 0, triangles = 0;
+  size_t zero_area = 0;      // degenerate polygons, dropped
+  size_t non_planar = 0;     // curved bilinear cells split into two triangles
+  size_t pass_through = 0;   // primitives without a BSDF ("interface"), not meshed
+};
+
+// The hit of a radiosity ray: the patch on the side the ray arrived from and the hit point.
+struct PatchHit {
+  int patch = -1;
+  Point3 p;
+  float t = 0;
+};
+
+class PatchScene {
+ public:
+  // Meshes every primitive of `scene`. Warns once per material that is not purely diffuse
+  // (its hemispherical albedo is used) or whose reflectance varies over a patch (averaged).
+  PatchScene(const Scene& scene, const PatchOptions& options);
+  // A scene of the given patches (tests).
+  explicit PatchScene(std::vector<Patch> patches, std::vector<bool> one_sided = {});
+  PatchScene(const PatchScene&) = delete;
+  PatchScene& operator=(const PatchScene&) = delete;
+  ~PatchScene();
+
+  const std::vector<Patch>& patches() const { return patches_; }
+  const PatchStats& stats() const { return stats_; }
+  float total_area() const { return total_area_; }  // A_T, over all patches
+  Bounds3 bounds() const { return geometry_->bounds(); }
+
+  // The first patch side the ray reaches (the backs of one-sided polygons are invisible).
+  std::optional<PatchHit> intersect(const Ray& ray) const;
+  // Whether the open segment from a to b is blocked, both points lying on patches.
+  bool occluded(const Point3& a, const Normal3& na, const Point3& b, const Normal3& nb) const;
+
+ private:
+  void add_polygon(const std::array<Point3, 4>& corners, int count, const RGB& rho_front,
+                   const RGB& rho_back, const RGB& e_front, const RGB& e_back, bool one_sided);
+  void build_geometry();
+
+  std::vector<Patch> patches_;
+  std::vector<bool> one_sided_;  // per front patch (polygon)
+  // Per Embree triangle of the two meshes (two-sided, one-sided): the front patch it covers.
+  std::array<std::vector<int>, 2> patch_of_triangle_;
+  std::array<std::vector<Point3>, 2> positions_;
+  PatchStats stats_;
+  float total_area_ = 0;
+  std::shared_ptr<const Material> visibility_material_;  // what Embree's primitives carry
+  std::unique_ptr<EmbreeScene> geometry_;
+};
+
+}  // namespace entropic

@@ -1,0 +1,284 @@
+// "radiosity": hierarchical radiosity as an integrator. Before the pixels, the scene is meshed
+// into patches, the solver refines their quadtrees with the oracle and computes every
+// element's radiosity B; camera rays then show B / pi at their first hit (Gouraud-shaded or
+// flat), or, with finalgather, gather one bounce of it. Every surface is shown with its
+// diffuse radiosity: radiosity models no glossy or specular transport (patches.h says how
+// other materials become diffuse).
+#include <sys/resource.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <fmt/format.h>
+
+#include "core/rng.h"
+#include "core/sampling.h"
+#include "integrators/ray_integrator.h"
+#include "radiosity/gouraud.h"
+#include "radiosity/mesh_export.h"
+#include "radiosity/solver.h"
+#include "scene/scene.h"
+
+namespace entropic {
+namespace {
+
+enum class Shading { Gouraud, Flat };
+
+struct RadiositySettings {
+  std::string solver;
+  std::string oracle_name;
+  std::shared_ptr<const Oracle> oracle;
+  SolverSettings solve;
+  std::optional<double> min_area;  // default: a millionth of the total patch area
+  PatchOptions patches;
+  Shading shading = Shading::Gouraud;
+  bool final_gather = false;
+  int gather_samples = 16;
+  FileLoc loc;
+};
+
+double peak_memory_mb() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return double(usage.ru_maxrss) / 1024;  // Linux reports kilobytes
+}
+
+std::string count(double n) {
+  if (n >= 1e6) return fmt::format("{:.2f} M", n / 1e6);
+  if (n >= 1e4) return fmt::format("{:.1f} k", n / 1e3);
+  return fmt::format("{:.0f}", n);
+}
+
+class RadiosityIntegrator final : public RayIntegrator {
+ public:
+  explicit RadiosityIntegrator(RadiositySettings settings) : settings_(std::move(settings)) {}
+
+  bool exports_mesh() const override { return true; }
+
+  RenderStats render(Scene& scene, const RenderOptions& options) override {
+    quiet_ = options.quiet;
+    RenderStats stats = RayIntegrator::render(scene, options);
+    auto t0 = std::chrono::steady_clock::now();
+    if (scene.film->settings().write_maps)
+      scene.film->add_picture(
+          "mesh", mesh_picture(*scene.camera, scene.film->pixel_bounds(), scene.film->settings().scale,
+                               [&](const Ray& ray) { return shade(ray); }));
+    if (!options.export_mesh.empty()) write_mesh_ply(options.export_mesh, *tree_, *vertices_);
+    double output_seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    describe(stats, output_seconds);
+    return stats;
+  }
+
+  RGB Li(const Scene&, const Ray& ray, Sampler& sampler, ScratchBuffer&, RayCounters& counters,
+         FirstHit*) const override {
+    ++counters.rays;
+    std::optional<PatchHit> hit = patches_->intersect(ray);
+    if (!hit) return RGB(0);
+    const Patch& patch = patches_->patches()[hit->patch];
+    if (!settings_.final_gather) return radiance(*hit);
+    // One bounce of gathering: L = E / pi + rho / N sum_k L(y_k) for cosine-distributed
+    // directions (pdf cos / pi cancels the cosine and the 1 / pi of the diffuse BRDF).
+    RGB gathered(0);
+    Frame frame = Frame::from_z(patch.normal);
+    SurfaceInteraction at;
+    at.p = hit->p;
+    at.n = patch.normal;
+    for (int k = 0; k < settings_.gather_samples; ++k) {
+      Vec3 d = frame.from_local(sample_cosine_hemisphere(sampler.get_2d()));
+      ++counters.rays;
+      if (std::optional<PatchHit> y = patches_->intersect(at.spawn_ray(d))) gathered += radiance(*y);
+    }
+    return patch.emission * kInvPi + patch.reflectance * gathered / float(settings_.gather_samples);
+  }
+
+ protected:
+  void prepare(const Scene& scene) override {
+    for (const auto& light : scene.lights)
+      if (light->type() != LightType::Area)
+        throw_error(settings_.loc,
+                    "the radiosity integrator supports area lights (AreaLightSource \"diffuse\", "
+                    "MGF emitters) only; this scene has a{} light",
+                    light->type() == LightType::Infinite  ? "n infinite"
+                    : light->type() == LightType::DeltaDirection ? " distant"
+                                                                  : " point or spot");
+    auto t0 = std::chrono::steady_clock::now();
+    patches_ = std::make_unique<PatchScene>(scene, settings_.patches);
+    const std::vector<Patch>& patches = patches_->patches();
+    bool emits = false;
+    for (const Patch& p : patches) emits |= !p.emission.is_black();
+    if (!emits)
+      warn(settings_.loc, "radiosity: the scene has no emitting surfaces; the image is black");
+    check_memory(patches.size());
+    patch_seconds_ = seconds_since(t0);
+
+    tree_ = std::make_unique<ElementTree>(patches);
+    SolverSettings solve = settings_.solve;
+    solve.min_area = settings_.min_area.value_or(1e-6 * patches_->total_area());
+    solve.quiet = quiet_;
+    t0 = std::chrono::steady_clock::now();
+    solver_stats_ = solve_stochastic(*patches_, *tree_, *settings_.oracle, solve);
+    solve_seconds_ = seconds_since(t0);
+    vertices_ = std::make_unique<VertexRadiosity>(*tree_);
+  }
+
+ private:
+  static double seconds_since(std::chrono::steady_clock::time_point t0) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  }
+
+  // Refuses, before allocating, a solution that would not fit in memory.
+  void check_memory(size_t patches) const {
+    constexpr double kHitBytes = 96, kElementBytes = sizeof(Element) + 4 * sizeof(RGB);
+    double elements = std::max<double>(double(settings_.solve.target_elements), 2.0 * patches);
+    double bytes = double(settings_.solve.rays) * kHitBytes + elements * kElementBytes;
+    double available = double(sysconf(_SC_PHYS_PAGES)) * double(sysconf(_SC_PAGE_SIZE));
+    if (available > 0 && bytes > 0.8 * available)
+      throw_error(settings_.loc,
+                  "radiosity: {} rays and {} elements would need about {:.1f} GiB, more than "
+                  "this machine's {:.1f} GiB allow; lower \"rays\" or \"targetelements\"",
+                  settings_.solve.rays, elements, bytes / (1 << 30), available / (1 << 30));
+  }
+
+  // The radiance a patch hit shows: B / pi at the hit's leaf.
+  RGB radiance(const PatchHit& hit) const { return shade_hit(hit).color; }
+
+  ShadedHit shade_hit(const PatchHit& hit) const {
+    auto [a, b] = patches_->patches()[hit.patch].coordinates(hit.p);
+    const Patch& patch = patches_->patches()[hit.patch];
+    a = std::clamp(a, 0.0f, 1.0f);
+    b = std::clamp(b, 0.0f, 1.0f);
+    if (patch.corner_count == 3 && a + b > 1) {
+      float sum = a + b;
+      a /= sum;
+      b /= sum;
+    }
+    int leaf = tree_->leaf_at(hit.patch, &a, &b);
+    RGB B = settings_.shading == Shading::Flat ? (*tree_)[leaf].radiosity : vertices_->at(leaf, a, b);
+    return {clamp_zero(B) * kInvPi, leaf};
+  }
+
+  ShadedHit shade(const Ray& ray) const {
+    std::optional<PatchHit> hit = patches_->intersect(ray);
+    return hit ? shade_hit(*hit) : ShadedHit{};
+  }
+
+  void describe(RenderStats& stats, double output_seconds) const {
+    const SolverStats& s = solver_stats_;
+    size_t lit = 0;
+    for (int e = 0; e < int(tree_->size()); ++e)
+      if ((*tree_)[e].is_leaf() && !(*tree_)[e].radiosity.is_black()) ++lit;
+    stats.method_summary = fmt::format(
+        "radiosity {} + {}: {} elements ({} lit), {}rays + {}form-factor rays, {} iterations, "
+        "{:.2f} s solve",
+        settings_.solver, settings_.oracle_name, tree_->leaf_count(), lit, count(double(s.power_rays)) + " ",
+        count(double(s.form_factor_rays)) + " ", s.iterations, solve_seconds_);
+    const PatchStats& p = patches_->stats();
+    stats.method_details = {
+        fmt::format("patches          {} ({} quads, {} triangles; two-sided polygons have a "
+                    "patch per side)",
+                    patches_->patches().size(), p.quads, p.triangles),
+        fmt::format("dropped          {} zero-area polygons, {} pass-through (interface) "
+                    "primitives; {} curved cells split in two",
+                    p.zero_area, p.pass_through, p.non_planar),
+        fmt::format("elements         {} leaves ({} with radiosity), {} in all", tree_->leaf_count(),
+                    lit, tree_->size()),
+        fmt::format("oracle           {} links evaluated, {} lines each, epsilon {:.6g}",
+                    s.oracle_calls, settings_.oracle->lines(), s.epsilon),
+        fmt::format("rays             {} power distribution, {} form factors", s.power_rays,
+                    s.form_factor_rays),
+        fmt::format("iterations       {} (power left unshot: {:.3g}% of the emitted)", s.iterations,
+                    100 * s.unshot_fraction),
+        fmt::format("limits           {} elements at minarea, {} point pairs closer than the "
+                    "distance bound",
+                    s.at_min_area, s.singular_pairs),
+        fmt::format("time             {:.3f} s meshing, {:.3f} s shooting, {:.3f} s refining, "
+                    "{:.3f} s push-pull, {:.3f} s pictures and export",
+                    patch_seconds_, s.shoot_seconds, s.refine_seconds, s.push_pull_seconds,
+                    output_seconds),
+        fmt::format("peak memory      {:.0f} MiB", peak_memory_mb())};
+  }
+
+  RadiositySettings settings_;
+  bool quiet_ = false;
+  std::unique_ptr<PatchScene> patches_;
+  std::unique_ptr<ElementTree> tree_;
+  std::unique_ptr<VertexRadiosity> vertices_;
+  SolverStats solver_stats_;
+  double patch_seconds_ = 0, solve_seconds_ = 0;
+};
+
+std::shared_ptr<Integrator> create(const ParamDict& params, const IntegratorContext&) {
+  RadiositySettings s;
+  s.loc = params.loc();
+  s.solver = params.get_string("solver", "stochastic");
+  if (s.solver != "stochastic")
+    throw_error(params.find("solver")->loc, "unknown radiosity solver '{}'; valid: stochastic",
+                s.solver);
+  long long rays = params.get_int("rays", 1000000);
+  if (rays < 1) throw_error(params.find("rays")->loc, "'rays' must be at least 1");
+  s.solve.rays = uint64_t(rays);
+  if (params.has("epsilon") && params.has("targetelements"))
+    throw_error(params.find("targetelements")->loc,
+                "give either \"epsilon\" or \"targetelements\", not both");
+  if (params.has("epsilon")) {
+    float epsilon = params.get_float("epsilon", 0);
+    if (!(epsilon >= 0) || !std::isfinite(epsilon))
+      throw_error(params.find("epsilon")->loc, "'epsilon' must be a finite number >= 0");
+    s.solve.epsilon = epsilon;
+  } else {
+    int target = params.get_int("targetelements", 10000);
+    if (target < 1) throw_error(params.find("targetelements")->loc, "'targetelements' must be at least 1");
+    s.solve.target_elements = size_t(target);
+  }
+  if (params.has("minarea")) {
+    float min_area = params.get_float("minarea", 0);
+    if (!(min_area >= 0)) throw_error(params.find("minarea")->loc, "'minarea' must be >= 0");
+    s.min_area = min_area;
+  }
+  s.solve.max_iterations = params.get_int("maxiterations", 30);
+  if (s.solve.max_iterations < 1)
+    throw_error(params.find("maxiterations")->loc, "'maxiterations' must be at least 1");
+  s.solve.seed = uint64_t(params.get_int("seed", 0));
+  s.patches.divisions = params.get_int("divisions", 8);
+  if (s.patches.divisions < 1)
+    throw_error(params.find("divisions")->loc, "'divisions' must be at least 1");
+  std::string shading = params.get_string("shading", "gouraud");
+  if (shading != "gouraud" && shading != "flat")
+    throw_error(params.find("shading")->loc, "unknown shading '{}'; valid: gouraud, flat", shading);
+  s.shading = shading == "flat" ? Shading::Flat : Shading::Gouraud;
+  s.final_gather = params.get_bool("finalgather", false);
+  s.gather_samples = params.get_int("gathersamples", 16);
+  if (s.gather_samples < 1)
+    throw_error(params.find("gathersamples")->loc, "'gathersamples' must be at least 1");
+  s.oracle_name = params.get_string("oracle", "tp");
+  const Parameter* oracle_param = params.find("oracle");
+  s.oracle = oracle_registry().create(s.oracle_name, params.take_undeclared(), OracleContext{},
+                                      oracle_param ? oracle_param->loc : params.loc());
+  return std::make_shared<RadiosityIntegrator>(std::move(s));
+}
+
+const Registrar kRegistrar(
+    integrator_registry(),
+    PluginInfo{"", "radiosity",
+               "Hierarchical radiosity (diffuse global illumination on an adaptive mesh); "
+               "parameters it does not declare go to the oracle (e.g. \"integer lines\")",
+               {{"solver", "string", "stochastic",
+                 "stochastic: hierarchical Monte Carlo radiosity (stochastic Jacobi)"},
+                {"oracle", "string", "tp", "refinement oracle (entropic --list-plugins)"},
+                {"rays", "integer", "1000000", "power-distribution rays in all (stochastic)"},
+                {"epsilon", "float", "", "oracle threshold: refine while rho_i tau_ij B_j >= it"},
+                {"targetelements", "integer", "10000",
+                 "instead of epsilon: end with this many leaf elements (the threshold is found)"},
+                {"minarea", "float", "", "no element smaller; default 1e-6 of the total area"},
+                {"maxiterations", "integer", "30", "iterations at most"},
+                {"seed", "integer", "0", "random seed of the solution"},
+                {"divisions", "integer", "8",
+                 "spheres, disks, cylinders and curved patches become divisions^2 patches"},
+                {"shading", "string", "gouraud",
+                 "gouraud (radiosity interpolated at element corners) or flat"},
+                {"finalgather", "bool", "false", "gather one bounce of radiosity per camera hit"},
+                {"gathersamples", "integer", "16", "final-gather rays per camera sample"}}},
+    create);
+
+}  // namespace
+}  // namespace entropic
