@@ -79,6 +79,8 @@ class PatchScene {
   std::optional<PatchHit> intersect(const Ray& ray) const;
   // Whether the open segment from a to b is blocked, both points lying on patches.
   bool occluded(const Point3& a, const Normal3& na, const Point3& b, const Normal3& nb) const;
+  // Whether anything blocks the ray before its tmax.
+  bool occluded(const Ray& ray) const { return geometry_->occluded(ray); }
 
  private:
   void add_polygon(const std::array<Point3, 4>& corners, int count, const RGB& rho_front,

@@ -13,6 +13,7 @@
 #include "core/rng.h"
 #include "core/sampling.h"
 #include "integrators/ray_integrator.h"
+#include "lights/light_sampler.h"
 #include "radiosity/gouraud.h"
 #include "radiosity/mesh_export.h"
 #include "radiosity/solver.h"
@@ -74,21 +75,8 @@ class RadiosityIntegrator final : public RayIntegrator {
     ++counters.rays;
     std::optional<PatchHit> hit = patches_->intersect(ray);
     if (!hit) return RGB(0);
-    const Patch& patch = patches_->patches()[hit->patch];
     if (!settings_.final_gather) return radiance(*hit);
-    // One bounce of gathering: L = E / pi + rho / N sum_k L(y_k) for cosine-distributed
-    // directions (pdf cos / pi cancels the cosine and the 1 / pi of the diffuse BRDF).
-    RGB gathered(0);
-    Frame frame = Frame::from_z(patch.normal);
-    SurfaceInteraction at;
-    at.p = hit->p;
-    at.n = patch.normal;
-    for (int k = 0; k < settings_.gather_samples; ++k) {
-      Vec3 d = frame.from_local(sample_cosine_hemisphere(sampler.get_2d()));
-      ++counters.rays;
-      if (std::optional<PatchHit> y = patches_->intersect(at.spawn_ray(d))) gathered += radiance(*y);
-    }
-    return patch.emission * kInvPi + patch.reflectance * gathered / float(settings_.gather_samples);
+    return final_gather(*hit, sampler, counters);
   }
 
  protected:
@@ -111,6 +99,7 @@ class RadiosityIntegrator final : public RayIntegrator {
     check_memory(patches.size());
     patch_seconds_ = seconds_since(t0);
 
+    light_sampler_ = make_light_sampler("power", scene.lights);
     tree_ = std::make_unique<ElementTree>(patches);
     SolverSettings solve = settings_.solve;
     solve.min_area = settings_.min_area.value_or(1e-6 * patches_->total_area());
@@ -137,6 +126,43 @@ class RadiosityIntegrator final : public RayIntegrator {
                   "radiosity: {} rays and {} elements would need about {:.1f} GiB, more than "
                   "this machine's {:.1f} GiB allow; lower \"rays\" or \"targetelements\"",
                   settings_.solve.rays, elements, bytes / (1 << 30), available / (1 << 30));
+  }
+
+  // One bounce from the solution: direct light by light sampling (as the path tracer's
+  // next-event estimation) and indirect light by gathering the reflected radiosity B - E with
+  // cosine-distributed rays; gathering the emitters' radiosity by cosine rays instead would
+  // be far noisier for small lights. Both estimators' pdfs cancel the diffuse BRDF's 1 / pi
+  // and cosine where they can:
+  //   L = E / pi + rho / pi * mean(L_e cos / pdf) + rho * mean((B(y) - E(y)) / pi).
+  RGB final_gather(const PatchHit& hit, Sampler& sampler, RayCounters& counters) const {
+    const Patch& patch = patches_->patches()[hit.patch];
+    SurfaceInteraction at;
+    at.p = hit.p;
+    at.n = patch.normal;
+    at.ns = patch.normal;
+    Frame frame = Frame::from_z(patch.normal);
+    RGB direct(0), indirect(0);
+    for (int k = 0; k < settings_.gather_samples; ++k) {
+      float ul = sampler.get_1d();
+      Point2 u = sampler.get_2d();
+      if (auto chosen = light_sampler_->sample(ul)) {
+        auto ls = chosen->light->sample_li(LightSampleContext{at.p, at.n, at.ns}, u);
+        float cos = ls ? dot(ls->wi, at.n) : 0;
+        if (cos > 0 && ls->pdf > 0 && !ls->L.is_black()) {
+          ++counters.shadow_rays;
+          if (!patches_->occluded(at.spawn_ray_to(ls->p_light)))
+            direct += ls->L * (cos / (chosen->pmf * ls->pdf));
+        }
+      }
+      Vec3 d = frame.from_local(sample_cosine_hemisphere(sampler.get_2d()));
+      ++counters.rays;
+      if (std::optional<PatchHit> y = patches_->intersect(at.spawn_ray(d))) {
+        const Patch& source = patches_->patches()[y->patch];
+        indirect += clamp_zero(shade_hit(*y).color - source.emission * kInvPi);
+      }
+    }
+    float inv = 1.0f / float(settings_.gather_samples);
+    return patch.emission * kInvPi + patch.reflectance * (direct * (kInvPi * inv) + indirect * inv);
   }
 
   // The radiance a patch hit shows: B / pi at the hit's leaf.
@@ -188,7 +214,7 @@ class RadiosityIntegrator final : public RayIntegrator {
                     s.form_factor_rays),
         fmt::format("iterations       {} (power left unshot: {:.3g}% of the emitted)", s.iterations,
                     100 * s.unshot_fraction),
-        fmt::format("limits           {} elements at minarea, {} point pairs closer than the "
+        fmt::format("limits           {} leaves at minarea, {} point pairs closer than the "
                     "distance bound",
                     s.at_min_area, s.singular_pairs),
         fmt::format("time             {:.3f} s meshing, {:.3f} s shooting, {:.3f} s refining, "
@@ -203,6 +229,7 @@ class RadiosityIntegrator final : public RayIntegrator {
   std::unique_ptr<PatchScene> patches_;
   std::unique_ptr<ElementTree> tree_;
   std::unique_ptr<VertexRadiosity> vertices_;
+  std::unique_ptr<LightSampler> light_sampler_;  // final gathering's direct light
   SolverStats solver_stats_;
   double patch_seconds_ = 0, solve_seconds_ = 0;
 };

@@ -30,7 +30,7 @@ struct SolverStats {
   uint64_t oracle_calls = 0;      // candidate links evaluated
   uint64_t links = 0;             // galerkin: links at the end
   uint64_t singular_pairs = 0;    // point pairs closer than the form-factor distance bound
-  uint64_t at_min_area = 0;       // elements that would have been split but reached minarea
+  uint64_t at_min_area = 0;       // leaves too small to split (minarea or the deepest level)
   double epsilon = 0;             // the threshold used (found, with target_elements)
   double shoot_seconds = 0, refine_seconds = 0, push_pull_seconds = 0;
   double unshot_fraction = 0;     // stochastic: power left unshot at the end / power emitted

@@ -168,7 +168,6 @@ float StochasticSolver::evaluate(Candidate& c, const std::vector<Source>& source
   int level = node.level;
   if (!splittable(c.node)) {
     for (uint32_t h : c.hits) hits_[h].value[level] = kNoValue;
-    if (!c.hits.empty()) ++local.at_min_area;
     return kNoValue;
   }
   // One kernel per distinct source among the hits.
@@ -212,7 +211,6 @@ void StochasticSolver::refine(const std::vector<Source>& sources, size_t leaf_ta
       stats_.oracle_calls += local[i].oracle_calls;
       stats_.form_factor_rays += local[i].form_factor_rays;
       stats_.singular_pairs += local[i].singular_pairs;
-      stats_.at_min_area += local[i].at_min_area;
       if (fresh[i]->priority != kNoValue && (!fixed || fresh[i]->priority >= *epsilon))
         queue.push(fresh[i].get());
       store.push_back(std::move(fresh[i]));
@@ -347,6 +345,8 @@ SolverStats StochasticSolver::run() {
     progress.update(int64_t(rays));
   }
   progress.done();
+  for (int e = 0; e < int(tree_.size()); ++e)
+    if (tree_[e].is_leaf() && !splittable(e)) ++stats_.at_min_area;
   hits_.clear();
   hits_.shrink_to_fit();
   stats_.epsilon = epsilon;
