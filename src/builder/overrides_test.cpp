@@ -163,10 +163,10 @@ TEST(Overrides, ParamIsTypedAsInAScene) {
   SceneDescription d = scene_with("Sampler \"adaptive\"");
   SceneOverrides o;
   o.params = {{"integer maxspp", {"256"}},
-                      {"float threshold", {"-1e-2"}},
-                      {"string base", {"halton"}},
-                      {"bool flag", {"true", "false"}},
-                      {"color c", {"1", "0.5", "2"}}};
+              {"float threshold", {"-1e-2"}},
+              {"string base", {"halton"}},
+              {"bool flag", {"true", "false"}},
+              {"color c", {"1", "0.5", "2"}}};
   apply_overrides(d, o);
   expect_number(d.sampler, "maxspp", ParamType::Integer, 256);
   expect_number(d.sampler, "threshold", ParamType::Float, -0.01);
@@ -251,6 +251,72 @@ TEST(Overrides, MapsTurnOnTheFilmsWritemaps) {
   apply_overrides(d, o);
   EXPECT_EQ(param(d.film, "writemaps").type, ParamType::Bool);
   EXPECT_EQ(param(d.film, "writemaps").bools, std::vector<bool>{true});
+}
+
+}  // namespace
+}  // namespace entropic
+
+namespace entropic {
+namespace {
+
+TEST(IntegratorOverrides, RadiosityFlagsSetItsParameters) {
+  SceneDescription d = scene_with("Integrator \"path\" \"integer maxdepth\" 3");
+  SceneOverrides o;
+  o.integrator = "radiosity";
+  o.oracle = "tp";
+  o.lines = 4;
+  o.rays = 5000;
+  o.epsilon = 0.25f;
+  o.seed = 9;
+  apply_overrides(d, o);
+  EXPECT_EQ(d.integrator.name, "radiosity");
+  EXPECT_FALSE(d.integrator.params.has("maxdepth"));  // the new integrator does not declare it
+  expect_string(d.integrator, "oracle", "tp");
+  expect_number(d.integrator, "lines", ParamType::Integer, 4);
+  expect_number(d.integrator, "rays", ParamType::Integer, 5000);
+  expect_number(d.integrator, "epsilon", ParamType::Float, 0.25);
+  expect_number(d.integrator, "seed", ParamType::Integer, 9);
+
+  SceneOverrides target;
+  target.targetelements = 700;  // replaces epsilon
+  apply_overrides(d, target);
+  EXPECT_FALSE(d.integrator.params.has("epsilon"));
+  expect_number(d.integrator, "targetelements", ParamType::Integer, 700);
+}
+
+TEST(IntegratorOverrides, ParamGoesToThePluginThatDeclaresIt) {
+  SceneDescription d = scene_with("Integrator \"radiosity\"\nSampler \"halton\"");
+  SceneOverrides o;
+  o.params = {{"string shading", {"flat"}},  // the integrator's
+              {"integer lines", {"3"}},      // its oracle's
+              {"integer seed", {"5"}},       // both declare it
+              {"string randomization", {"none"}}};  // the sampler's
+  apply_overrides(d, o);
+  expect_string(d.integrator, "shading", "flat");
+  expect_number(d.integrator, "lines", ParamType::Integer, 3);
+  expect_number(d.integrator, "seed", ParamType::Integer, 5);
+  expect_number(d.sampler, "seed", ParamType::Integer, 5);
+  expect_string(d.sampler, "randomization", "none");
+  EXPECT_FALSE(d.integrator.params.has("randomization"));
+  EXPECT_FALSE(d.sampler.params.has("shading"));
+}
+
+TEST(IntegratorOverrides, RadiosityFlagsWithAnotherIntegratorAreErrors) {
+  SceneDescription d = scene_with("");
+  SceneOverrides o;
+  o.rays = 10;
+  EXPECT_EQ(error_of(d, o), "<command line>: error: --rays sets a parameter of the radiosity "
+                            "integrator, which the scene does not use (add --integrator radiosity)");
+  SceneOverrides both;
+  both.integrator = "radiosity";
+  both.epsilon = 1;
+  both.targetelements = 5;
+  EXPECT_EQ(error_of(d, both),
+            "<command line>: error: --epsilon and --targetelements exclude each other");
+  SceneOverrides unknown;
+  unknown.integrator = "radiosty";
+  EXPECT_NE(error_of(d, unknown).find("--integrator: unknown integrator 'radiosty'; available: "),
+            std::string::npos);
 }
 
 }  // namespace

@@ -47,25 +47,27 @@ struct SurfaceResponse {
 };
 
 // Directional-hemispherical reflectance at normal incidence on the side `wo` points to,
-// reflection only, by stratified BSDF sampling. For a Lambertian BSDF every sample weighs
-// exactly its reflectance, so diffuse surfaces get their rho with no estimation error.
+// reflection only, by stratified BSDF sampling. A Lambertian BSDF weighs every sample exactly
+// its reflectance, so one sample gives a purely diffuse surface its rho with no error.
 RGB hemispherical_albedo(const Material& material, SurfaceInteraction si, const Vec3& wo,
                          ScratchBuffer& scratch) {
-  constexpr int kStrata = 8;
   si.wo = wo;
+  scratch.reset();
+  BSDF first = material.bsdf(si, 0.5f, scratch);
+  if (!first) return RGB(0);
+  int strata = first.flags() == (kReflection | kDiffuse) && !material.uses_choice() ? 1 : 8;
   RGB sum(0);
-  for (int i = 0; i < kStrata; ++i)
-    for (int j = 0; j < kStrata; ++j) {
+  for (int i = 0; i < strata; ++i)
+    for (int j = 0; j < strata; ++j) {
       scratch.reset();
-      float u_choice = (i * kStrata + j + 0.5f) / (kStrata * kStrata);
+      float u_choice = (i * strata + j + 0.5f) / float(strata * strata);
       BSDF bsdf = material.bsdf(si, u_choice, scratch);
-      if (!bsdf) return RGB(0);
-      Point2 u((i + 0.5f) / kStrata, (j + 0.5f) / kStrata);
+      Point2 u((i + 0.5f) / strata, (j + 0.5f) / strata);
       auto bs = bsdf.sample_f(wo, u_choice, u);
       if (!bs || bs->pdf == 0 || dot(bs->wi, si.n) * dot(wo, si.n) <= 0) continue;
       sum += bs->f * (abs_dot(bs->wi, si.ns) / bs->pdf);
     }
-  return clamp_zero(sum / float(kStrata * kStrata));
+  return clamp_zero(sum / float(strata * strata));
 }
 
 // Collects the reflectance and emission of a polygon from points of its source primitive,
