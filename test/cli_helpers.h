@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <array>
 #include <cstdio>
@@ -43,8 +44,10 @@ Shape "sphere"
 class Cli : public ::testing::Test {
  protected:
   void SetUp() override {
+    // The process id keeps concurrent runs of the suite (other build trees) apart.
     dir_ = fs::temp_directory_path() /
-           ("entropic-cli-" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+           ("entropic-cli-" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) +
+            "-" + std::to_string(getpid()));
     fs::remove_all(dir_);
     fs::create_directories(dir_);
   }
