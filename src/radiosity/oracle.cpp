@@ -2,6 +2,9 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <cmath>
+
 namespace entropic {
 
 OracleRegistry& oracle_registry() {
@@ -20,11 +23,27 @@ int read_lines(const ParamDict& params, int default_lines) {
   return lines;
 }
 
-double mean_of(std::span<const float> F) {
-  if (F.empty()) return 0;
-  double sum = 0;
-  for (float f : F) sum += f;
-  return sum / double(F.size());
+ParamSpec alpha_param() {
+  return {"alpha", "float", "1", "entropic index of h_alpha, > 0; 1 is the Shannon limit"};
+}
+
+double read_alpha(const ParamDict& params) {
+  float alpha = params.get_float("alpha", 1.0f);
+  if (!(alpha > 0 && std::isfinite(alpha)))
+    throw_error(params.find("alpha")->loc, "'alpha' must be positive and finite, got {}", alpha);
+  return alpha;
+}
+
+ValueStats sample_stats(std::span<const float> F) {
+  ValueStats stats;
+  for (float f : F) stats.add(f);
+  return stats;
+}
+
+double largest_deviation(const ValueStats& values) {
+  if (values.count == 0) return 0;
+  double mean = values.mean();
+  return std::max(values.max - mean, mean - values.min);
 }
 
 }  // namespace entropic

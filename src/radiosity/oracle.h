@@ -11,6 +11,7 @@
 #include <span>
 
 #include "core/registry.h"
+#include "criteria/value_stats.h"
 
 namespace entropic {
 
@@ -48,7 +49,16 @@ OracleRegistry& oracle_registry();
 ParamSpec lines_param(int default_lines);
 int read_lines(const ParamDict& params, int default_lines);
 
-// Sample statistics the kernels share.
-double mean_of(std::span<const float> F);
+// The "float alpha" parameter of the generalised-entropy oracles (ti, is, mi), default 1
+// (their Shannon forms); validated positive and finite, the range where h_alpha is concave.
+ParamSpec alpha_param();
+double read_alpha(const ParamDict& params);
+
+// The F_k (or the point factors) as one-pass statistics: count, sum, min, max and the sums
+// of squares, x log2 x and square roots that the kernels read.
+ValueStats sample_stats(std::span<const float> F);
+// max{max - mean, mean - min}: how far the extreme values stray from the mean (the kernel of
+// KS, eq. 2.68, and RS, eq. 2.69); 0 for no values.
+double largest_deviation(const ValueStats& values);
 
 }  // namespace entropic

@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "radiosity/oracle_test_util.h"
 #include "radiosity/solver.h"
 #include "radiosity/test_scenes.h"
 
@@ -31,17 +32,26 @@ SolverSettings settings(uint64_t rays, size_t target) {
 
 // The white furnace of radiosity: in a closed box every ray lands, so each iteration passes
 // on exactly the power it shoots and the total is Phi_e (1 + rho + ... + rho^K) after K
-// reflected iterations, whatever the noise in where it lands.
-TEST(StochasticRadiosity, ClosedBoxConservesPower) {
+// reflected iterations, whatever the noise in where it lands, and whichever oracle ranks the
+// splits (each meets the leaf budget).
+class SolverWithEveryOracle : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(SolverWithEveryOracle, ClosedBoxConservesPower) {
   const float rho = 0.6f;
   PatchScene scene(test::closed_box(RGB(rho), 1, RGB(3)), std::vector<bool>(6, true));
   ElementTree tree(scene.patches());
-  SolverStats stats = solve_stochastic(scene, tree, *tp(), settings(200000, 300));
+  SolverStats stats =
+      solve_stochastic(scene, tree, *test::make_oracle(GetParam()), settings(200000, 300));
   ASSERT_GE(stats.iterations, 3);
   double expected = 3 * (1 - std::pow(rho, stats.iterations + 1)) / (1 - rho);
   EXPECT_NEAR(total_power(tree), expected, 1e-3 * expected);
   EXPECT_NEAR(stats.unshot_fraction, std::pow(rho, stats.iterations), 1e-3);
+  EXPECT_NEAR(double(tree.leaf_count()), 300, 0.03 * 300);
 }
+
+INSTANTIATE_TEST_SUITE_P(StochasticRadiosity, SolverWithEveryOracle,
+                         ::testing::ValuesIn(test::kOracleNames),
+                         [](const auto& info) { return std::string(info.param); });
 
 // Every patch emitting E with reflectance rho: B = E / (1 - rho) everywhere in the limit;
 // each leaf is within 10% of it (Monte Carlo noise and the unshot rest).

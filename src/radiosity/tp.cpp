@@ -10,7 +10,7 @@ class TransportedPower final : public Oracle {
  public:
   using Oracle::Oracle;
   double kernel(const OracleInput& in) const override {
-    return in.receiver_area * in.source_area * mean_of(in.F);
+    return in.receiver_area * in.source_area * sample_stats(in.F).mean();
   }
 };
 
