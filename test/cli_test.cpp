@@ -65,7 +65,8 @@ TEST_F(Cli, ListPluginsShowsEveryKindWithParameters) {
   ASSERT_EQ(r.status, 0);
   for (const char* s : {"shape:", "sphere", "material:", "coateddiffuse", "sampler:", "sobol",
                         "integrator:", "path", "ambientocclusion", "\"integer maxdepth\" = 5",
-                        "filter:", "mitchell", "light:", "infinite", "camera:", "perspective"})
+                        "filter:", "mitchell", "light:", "infinite", "camera:", "perspective",
+                        "oracle:", "  mi  ", "\"float alpha\" = 1", "\"integer points\" = 10"})
     EXPECT_NE(r.output.find(s), std::string::npos) << s;
 }
 
