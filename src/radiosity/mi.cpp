@@ -1,20 +1,20 @@
 // "mi": mutual-information discretisation error (thesis eqs. 2.70-2.71, Def. 76): refine
 // while rho_i delta B_j >= epsilon, with the kernel
-//     A_i A_j A_T^(alpha-2) delta_alpha / (1 - alpha),   delta_alpha = F^alpha - mean(F^alpha)
-// (F the mean of the F_k), the gap between the continuous and the discrete generalised mutual
-// information of the pair (eqs. 5.25-5.26 as the digest reconstructs them [A15]). It is what
-// refining the link could still add to the scene's information.
+//     A_i A_j A_T^(alpha-2) delta_alpha / (1 - alpha),   delta_alpha = Fbar^alpha - mean(F_k^alpha)
+// (Fbar the mean of the F_k), the gap between the continuous and the discrete generalised
+// mutual information of the pair (eqs. 5.25-5.26 as the digest reconstructs them [A15]): what
+// refining the link could still add to the scene's information. The kernel is dimensionless.
 //  - alpha = 1 (default) is Feixas' classic oracle (eq. 2.71):
-//    (A_i A_j / A_T) [mean(F ln F) - F ln F], in nats (the limit of the general form).
+//    (A_i A_j / A_T) [mean(F_k ln F_k) - Fbar ln Fbar], in nats (the general form's limit).
 //  - The sign [A15]: delta_alpha <= 0 for alpha > 1, so Def. 76's literal test, which
 //    multiplies by (1 - alpha), would never refine; dividing by (1 - alpha) gives the
 //    magnitude the digest prescribes.
 //  - The constant: Def. 76 moves A_T^(2-alpha) into epsilon; it stays here as A_T^(alpha-2)
 //    (scene constants stay in the kernels, radiosity/oracle.h), which keeps the kernel
 //    continuous in alpha, equal to the classic one at alpha = 1, and epsilon independent of
-//    the scene's scale.
+//    the scene's units (though still not comparable across alpha).
 // Computed as a Jensen gap: with p^alpha = p - (alpha - 1) h_alpha(p) (radiosity/hct_entropy.h),
-//     delta_alpha / (1 - alpha) = h_alpha(mean F) - mean h_alpha(F_k) >= 0,
+//     delta_alpha / (1 - alpha) = h_alpha(Fbar) - mean h_alpha(F_k) >= 0,
 // as h_alpha is concave for alpha > 0; no cancellation near alpha = 1, and 0 for equal or
 // all-zero samples.
 #include <algorithm>

@@ -52,7 +52,8 @@ class Pair {
     return oracle.kernel(
         OracleInput{tree_[0].area, tree_[1].area, scene_.total_area(), s.F, s.point_factors});
   }
-  // rho_i tau_ij B_j >= epsilon, with the receiver's reflectance and B_j = 1.
+  // rho_i tau_ij B_j >= epsilon, with the receiver's reflectance as a luminance (as the solver
+  // reads it [A24]) and B_j = 1.
   bool refines(const Oracle& oracle, double epsilon) const {
     return scalar_of(scene_.patches()[0].reflectance) * kernel(oracle) >= epsilon;
   }
