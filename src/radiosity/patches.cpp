@@ -109,24 +109,21 @@ class ResponseReader {
   void check_material(const Primitive& primitive, const SurfaceInteraction& si,
                       const std::vector<RGB>& samples) {
     const Material* m = primitive.material;
-    if (!warned_lobes_.count(m)) {
-      scratch_.reset();
-      unsigned flags = m->bsdf(si, 0.5f, scratch_).flags();
-      if (flags != (kReflection | kDiffuse)) {
-        warned_lobes_.insert(m);
-        RGB a = samples.front();
-        warn(primitive.loc,
-             "radiosity: this shape's material is not purely diffuse ({}); its hemispherical "
-             "albedo at normal incidence, ({:.3g}, {:.3g}, {:.3g}), is used as its diffuse "
-             "reflectance",
-             describe(flags), a.r, a.g, a.b);
-      }
+    scratch_.reset();
+    unsigned flags = m->bsdf(si, 0.5f, scratch_).flags();
+    if (flags != (kReflection | kDiffuse)) {
+      if (!warned_.insert(m).second) return;
+      RGB a = samples.front();
+      warn(primitive.loc,
+           "radiosity: this shape's material is not purely diffuse ({}); its hemispherical "
+           "albedo at normal incidence, ({:.3g}, {:.3g}, {:.3g}), is used as its diffuse "
+           "reflectance",
+           describe(flags), a.r, a.g, a.b);
+      return;
     }
-    if (warned_texture_.count(m)) return;
+    // Exact for diffuse materials, so any difference between points is the texture's.
     for (const RGB& s : samples)
-      if (std::abs(s.r - samples.front().r) + std::abs(s.g - samples.front().g) +
-              std::abs(s.b - samples.front().b) > 1e-4f) {
-        warned_texture_.insert(m);
+      if (!(s == samples.front()) && warned_.insert(m).second) {
         warn(primitive.loc,
              "radiosity: this shape's reflectance varies over its surface; each patch takes "
              "its average");
@@ -148,7 +145,7 @@ class ResponseReader {
   }
 
   ScratchBuffer scratch_;
-  std::set<const Material*> warned_lobes_, warned_texture_;
+  std::set<const Material*> warned_;  // one warning per material
 };
 
 // A surface point of a shape sample taken to the world, as materials and lights read it.

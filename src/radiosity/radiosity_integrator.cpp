@@ -44,8 +44,8 @@ double peak_memory_mb() {
 }
 
 std::string count(double n) {
-  if (n >= 1e6) return fmt::format("{:.2f} M", n / 1e6);
-  if (n >= 1e4) return fmt::format("{:.1f} k", n / 1e3);
+  if (n >= 1e6) return fmt::format("{:.2f}M", n / 1e6);
+  if (n >= 1e4) return fmt::format("{:.1f}k", n / 1e3);
   return fmt::format("{:.0f}", n);
 }
 
@@ -194,10 +194,10 @@ class RadiosityIntegrator final : public RayIntegrator {
     for (int e = 0; e < int(tree_->size()); ++e)
       if ((*tree_)[e].is_leaf() && !(*tree_)[e].radiosity.is_black()) ++lit;
     stats.method_summary = fmt::format(
-        "radiosity {} + {}: {} elements ({} lit), {}rays + {}form-factor rays, {} iterations, "
+        "radiosity {} + {}: {} elements ({} lit), {} rays + {} form-factor rays, {} iteration{}, "
         "{:.2f} s solve",
-        settings_.solver, settings_.oracle_name, tree_->leaf_count(), lit, count(double(s.power_rays)) + " ",
-        count(double(s.form_factor_rays)) + " ", s.iterations, solve_seconds_);
+        settings_.solver, settings_.oracle_name, tree_->leaf_count(), lit, count(double(s.power_rays)),
+        count(double(s.form_factor_rays)), s.iterations, s.iterations == 1 ? "" : "s", solve_seconds_);
     const PatchStats& p = patches_->stats();
     stats.method_details = {
         fmt::format("patches          {} ({} quads, {} triangles; two-sided polygons have a "
@@ -210,8 +210,8 @@ class RadiosityIntegrator final : public RayIntegrator {
                     lit, tree_->size()),
         fmt::format("oracle           {} links evaluated, {} lines each, epsilon {:.6g}",
                     s.oracle_calls, settings_.oracle->lines(), s.epsilon),
-        fmt::format("rays             {} power distribution, {} form factors", s.power_rays,
-                    s.form_factor_rays),
+        fmt::format("rays             {} power distribution ({} left the scene), {} form factors",
+                    s.power_rays, s.escaped_rays, s.form_factor_rays),
         fmt::format("iterations       {} (power left unshot: {:.3g}% of the emitted)", s.iterations,
                     100 * s.unshot_fraction),
         fmt::format("limits           {} leaves at minarea, {} point pairs closer than the "

@@ -26,6 +26,7 @@ struct SolverSettings {
 struct SolverStats {
   int iterations = 0;
   uint64_t power_rays = 0;        // stochastic: rays that distributed power
+  uint64_t escaped_rays = 0;      // stochastic: power rays that left an open scene
   uint64_t form_factor_rays = 0;  // the oracles' lines (visibility rays)
   uint64_t oracle_calls = 0;      // candidate links evaluated
   uint64_t links = 0;             // galerkin: links at the end

@@ -160,6 +160,7 @@ void StochasticSolver::shoot(const std::vector<Source>& sources, uint64_t rays, 
   });
   hits_.erase(std::remove_if(hits_.begin(), hits_.end(), [](const Hit& h) { return h.node < 0; }),
               hits_.end());
+  stats_.escaped_rays += rays - hits_.size();
 }
 
 float StochasticSolver::evaluate(Candidate& c, const std::vector<Source>& sources,
