@@ -65,6 +65,23 @@ TEST(RadiosityPatches, SpheresAreTessellatedFacingOutwards) {
   EXPECT_GT(area, 0.9 * 16 * kPi);
 }
 
+TEST(RadiosityPatches, FlatBilinearPatchesAreOneQuadCurvedOnesAGrid) {
+  // pbrt's bilinear patch corners: p00, p10, p01, p11.
+  Meshed flat = mesh(R"(Shape "bilinearmesh" "point3 P" [ 0 0 0  2 0 0  0 1 0  2 1 0 ]
+    "integer indices" [ 0 1 2 3 ] "bool onesided" true
+)", 4);
+  ASSERT_EQ(flat.patches->patches().size(), 1u);
+  EXPECT_EQ(flat.patches->patches()[0].corner_count, 4);
+  EXPECT_FLOAT_EQ(flat.patches->patches()[0].area, 2.0f);
+  Meshed curved = mesh(R"(Shape "bilinearmesh" "point3 P" [ 0 0 0  1 0 0  0 1 0  1 1 1 ]
+    "integer indices" [ 0 1 2 3 ] "bool onesided" true
+)", 4);
+  const PatchStats& st = curved.patches->stats();
+  EXPECT_EQ(st.quads + st.non_planar, 16u);  // 4 x 4 cells, the twisted ones split in two
+  EXPECT_GT(st.non_planar, 0u);
+  EXPECT_EQ(st.triangles, 2 * st.non_planar);
+}
+
 TEST(RadiosityPatches, InterfacesAreNotMeshedAndEmittersEmitPiL) {
   Meshed m = mesh(R"(AttributeBegin
   Material "interface"

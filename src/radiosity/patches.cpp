@@ -41,6 +41,22 @@ bool is_planar_convex(const std::array<Point3, 4>& v, float scale) {
   return true;
 }
 
+// The primitive's sampling domain corners as a quad, if the primitive is that planar convex
+// quad under its bilinear map (a flat parallelogram-like bilinear patch): then it is one patch
+// rather than a grid. Edge midpoints and the centre must sit where the bilinear map puts them.
+std::optional<std::array<Point3, 4>> flat_bilinear_quad(const Geometry& g, int prim,
+                                                        const Transform& T, float scale) {
+  auto at = [&](float u, float v) { return T.point(g.sample(prim, {u, v}).p); };
+  std::array<Point3, 4> q{at(0, 0), at(1, 0), at(1, 1), at(0, 1)};
+  if (!is_planar_convex(q, scale)) return std::nullopt;
+  auto near = [&](const Point3& a, const Point3& b) { return distance(a, b) <= 1e-5f * scale; };
+  if (!near(at(0.5f, 0), (q[0] + q[1]) * 0.5f) || !near(at(1, 0.5f), (q[1] + q[2]) * 0.5f) ||
+      !near(at(0.5f, 1), (q[3] + q[2]) * 0.5f) || !near(at(0, 0.5f), (q[0] + q[3]) * 0.5f) ||
+      !near(at(0.5f, 0.5f), (q[0] + q[1] + q[2] + q[3]) * 0.25f))
+    return std::nullopt;
+  return q;
+}
+
 // What a point of a shape reflects and emits, as radiosity models it.
 struct SurfaceResponse {
   RGB rho_front, rho_back, e_front, e_back;
@@ -276,10 +292,13 @@ PatchScene::PatchScene(const Scene& scene, const PatchOptions& options) {
       }
       continue;
     }
-    // Analytic surfaces: a grid over their sampling domain; rows that collapse to a point
-    // (poles, disk centres) give triangles, cells that are not planar two triangles.
-    int n = std::max(1, options.divisions);
+    // Analytic surfaces: a grid over their sampling domain (one cell for a flat bilinear
+    // quad); rows that collapse to a point (poles, disk centres) give triangles, cells that
+    // are not planar two triangles.
+    int divisions = std::max(1, options.divisions);
     for (size_t prim = 0; prim < g.primitive_count(); ++prim) {
+      std::optional<std::array<Point3, 4>> flat = flat_bilinear_quad(g, int(prim), T, scale);
+      int n = flat ? 1 : divisions;
       auto at = [&](int i, int j) {
         return T.point(g.sample(int(prim), {float(i) / n, float(j) / n}).p);
       };
