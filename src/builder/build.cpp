@@ -2,6 +2,7 @@
 
 #include <set>
 
+#include "materials/albedo.h"
 #include "shapes/shape.h"
 #include "textures/texture.h"
 
@@ -62,11 +63,21 @@ class MaterialTable {
     return default_;
   }
 
+  // What a shape's surface uses: the material, or with --diffuse-only its diffuse version.
+  std::shared_ptr<const Material> for_shape(const MaterialRef& ref) {
+    std::shared_ptr<const Material> m = resolve(ref);
+    if (!description_.diffuse_only) return m;
+    auto& slot = diffuse_[m.get()];
+    if (!slot) slot = diffuse_version(m);
+    return slot;
+  }
+
   std::vector<std::shared_ptr<const Material>> all() const {
     std::vector<std::shared_ptr<const Material>> r;
     for (const auto& [i, m] : anonymous_) r.push_back(m);
     for (const auto& [n, m] : named_) r.push_back(m);
     if (default_) r.push_back(default_);
+    for (const auto& [original, m] : diffuse_) r.push_back(m);
     return r;
   }
 
@@ -78,6 +89,7 @@ class MaterialTable {
   std::map<std::string, std::shared_ptr<const Material>> named_;
   std::set<std::string> in_progress_;
   std::shared_ptr<const Material> default_;
+  std::map<const Material*, std::shared_ptr<const Material>> diffuse_;
 };
 
 NamedTextures create_textures(const SceneDescription& d) {
@@ -110,7 +122,7 @@ void add_shape(const SceneDescription& d, const ShapeEntity& s, const NamedTextu
   bool one_sided = shape_is_one_sided(s.params);
   std::shared_ptr<const Texture> alpha = shape_alpha(s, textures);
   auto geometries = shape_registry().create(s.name, s.params, ctx, s.loc);
-  auto material = materials.resolve(s.material);
+  auto material = materials.for_shape(s.material);
   for (auto& g : geometries) {
     Primitive prim{g, material.get(), {}, one_sided, alpha, s.loc};
     if (s.area_light >= 0 && lights) {

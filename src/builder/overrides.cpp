@@ -214,6 +214,7 @@ void apply_overrides(SceneDescription& d, const SceneOverrides& o) {
   apply_film_overrides(d, o);
   apply_integrator_overrides(d.integrator, o);
   apply_param_overrides(d, o.params);
+  if (o.diffuse_only) d.diffuse_only = true;
 }
 
 }  // namespace entropic

@@ -39,6 +39,7 @@ struct SceneOverrides {
   // sampler if neither does, which then reports the unknown parameter.
   std::vector<ParamOverride> params;
   bool maps = false;  // the film's "bool writemaps": sampling-density and criterion maps
+  bool diffuse_only = false;  // SceneDescription::diffuse_only
 
   // Another integrator plugin: parameters the new one declares with the same type survive.
   std::optional<std::string> integrator;

@@ -33,6 +33,7 @@ struct RenderArgs {
   std::optional<int> lines, rays, targetelements;
   std::optional<float> epsilon;
   std::string export_mesh;
+  bool diffuse_only = false;
   ImportOptions import;  // for MGF scenes
 };
 
@@ -85,6 +86,7 @@ int run_render(const RenderArgs& args) {
   o.rays = args.rays;
   o.targetelements = args.targetelements;
   o.epsilon = args.epsilon;
+  o.diffuse_only = args.diffuse_only;
   apply_overrides(description, o);
 
   BuiltScene built = build_scene(description);
@@ -177,6 +179,9 @@ CLI::App* add_render_command(CLI::App& app, std::function<int()>& run) {
                   "radiosity: leaf elements to end with (replaces epsilon)");
   cmd->add_option("--export-mesh", args->export_mesh,
                   "radiosity: write the leaf elements with their radiosity as a binary PLY file");
+  cmd->add_flag("--diffuse-only", args->diffuse_only,
+                "every material Lambertian with its albedo, as radiosity sees the scene (for "
+                "path-traced references of radiosity)");
   cmd->add_flag("--stats", args->stats, "print render statistics");
   cmd->add_flag("--quiet,-q", args->quiet, "no progress output");
   add_import_options(cmd, args->import);

@@ -68,6 +68,9 @@ struct SceneDescription {
   std::string color_space = "srgb";
   std::string search_directory;  // folder of the main scene file
   ParamDict options;             // Option directives ("bool disablepixeljitter" ...)
+  // entropic's --diffuse-only: every material becomes Lambertian with its albedo (the scene as
+  // the radiosity integrator sees it, for path-traced references of radiosity).
+  bool diffuse_only = false;
   // TransformTimes: stored, but entropic renders no motion blur (only the start transform).
   double transform_start_time = 0, transform_end_time = 1;
 

@@ -6,6 +6,7 @@
 #include "core/sampling.h"
 #include "core/scratch.h"
 #include "lights/light.h"
+#include "materials/albedo.h"
 #include "materials/material.h"
 #include "scene/scene.h"
 #include "shapes/triangle_mesh_geometry.h"
@@ -62,30 +63,6 @@ struct SurfaceResponse {
   RGB rho_front, rho_back, e_front, e_back;
 };
 
-// Directional-hemispherical reflectance at normal incidence on the side `wo` points to,
-// reflection only, by stratified BSDF sampling. A Lambertian BSDF weighs every sample exactly
-// its reflectance, so one sample gives a purely diffuse surface its rho with no error.
-RGB hemispherical_albedo(const Material& material, SurfaceInteraction si, const Vec3& wo,
-                         ScratchBuffer& scratch) {
-  si.wo = wo;
-  scratch.reset();
-  BSDF first = material.bsdf(si, 0.5f, scratch);
-  if (!first) return RGB(0);
-  int strata = first.flags() == (kReflection | kDiffuse) && !material.uses_choice() ? 1 : 8;
-  RGB sum(0);
-  for (int i = 0; i < strata; ++i)
-    for (int j = 0; j < strata; ++j) {
-      scratch.reset();
-      float u_choice = (i * strata + j + 0.5f) / float(strata * strata);
-      BSDF bsdf = material.bsdf(si, u_choice, scratch);
-      Point2 u((i + 0.5f) / strata, (j + 0.5f) / strata);
-      auto bs = bsdf.sample_f(wo, u_choice, u);
-      if (!bs || bs->pdf == 0 || dot(bs->wi, si.n) * dot(wo, si.n) <= 0) continue;
-      sum += bs->f * (abs_dot(bs->wi, si.ns) / bs->pdf);
-    }
-  return clamp_zero(sum / float(strata * strata));
-}
-
 // Collects the reflectance and emission of a polygon from points of its source primitive,
 // and warns once per material about what radiosity approximates.
 class ResponseReader {
@@ -127,7 +104,7 @@ class ResponseReader {
     const Material* m = primitive.material;
     scratch_.reset();
     unsigned flags = m->bsdf(si, 0.5f, scratch_).flags();
-    if (flags != (kReflection | kDiffuse)) {
+    if (!is_purely_diffuse(flags)) {
       if (!warned_.insert(m).second) return;
       RGB a = samples.front();
       warn(primitive.loc,
