@@ -110,8 +110,8 @@ Shape "sphere"
 )");
   Result r = run("render " + scene + " --quiet -o " + (dir_ / "s.exr").string());
   ASSERT_EQ(r.status, 0) << r.output;
-  size_t at = r.output.find("s.pbrt:9:1: warning: radiosity: this shape's material is not purely "
-                            "diffuse (");
+  size_t at = r.output.find("s.pbrt:9:1: warning: radiosity: this shape's material is not "
+                            "Lambertian (its lobes: ");
   EXPECT_NE(at, std::string::npos) << r.output;
   EXPECT_EQ(r.output.find("warning", at + 20), std::string::npos) << "warned twice";
 }

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 
 #include "core/interaction.h"
 #include "core/rgb.h"
@@ -12,13 +13,17 @@
 
 namespace entropic {
 
-// Lambertian reflection, or no reflection at all (a black diffuse surface).
+// Lambertian reflection, or no reflection at all (a black diffuse surface), by the flags.
 bool is_purely_diffuse(unsigned bsdf_flags);
 
+// The reflectance of `material` at `si` towards `wo` if its BSDF there is Lambertian (flags
+// and equal sample weights agree), nullopt otherwise.
+std::optional<RGB> lambertian_reflectance(const Material& material, SurfaceInteraction si,
+                                          const Vec3& wo, ScratchBuffer& scratch);
+
 // Directional-hemispherical reflectance at `si` for light leaving towards `wo` (normal
-// incidence: wo = +-n), reflection only, by stratified BSDF sampling. A Lambertian BSDF weighs
-// every sample its reflectance (up to rounding), so one sample gives a purely diffuse surface
-// its rho.
+// incidence: wo = +-n), reflection only: a Lambertian BSDF's reflectance, any other's mean
+// sample weight over 8 x 8 strata.
 RGB hemispherical_albedo(const Material& material, SurfaceInteraction si, const Vec3& wo,
                          ScratchBuffer& scratch);
 

@@ -102,21 +102,27 @@ class ResponseReader {
   void check_material(const Primitive& primitive, const SurfaceInteraction& si,
                       const std::vector<RGB>& samples) {
     const Material* m = primitive.material;
-    scratch_.reset();
-    unsigned flags = m->bsdf(si, 0.5f, scratch_).flags();
-    if (!is_purely_diffuse(flags)) {
+    if (!lambertian_reflectance(*m, si, si.n, scratch_)) {
       if (!warned_.insert(m).second) return;
+      scratch_.reset();
+      unsigned flags = m->bsdf(si, 0.5f, scratch_).flags();
       RGB a = samples.front();
       warn(primitive.loc,
-           "radiosity: this shape's material is not purely diffuse ({}); its hemispherical "
-           "albedo at normal incidence, ({:.3g}, {:.3g}, {:.3g}), is used as its diffuse "
-           "reflectance",
+           "radiosity: this shape's material is not Lambertian (its lobes: {}); its "
+           "hemispherical albedo at normal incidence, ({:.3g}, {:.3g}, {:.3g}), is used as its "
+           "diffuse reflectance",
            describe(flags), a.r, a.g, a.b);
       return;
     }
-    // Exact for diffuse materials, so any difference between points is the texture's.
+    // Exact for Lambertian materials (but for rounding), so a difference between points is
+    // the texture's.
+    auto differs = [](const RGB& a, const RGB& b) {
+      for (int c = 0; c < 3; ++c)
+        if (std::abs(a[c] - b[c]) > 1e-4f * std::max(a[c], b[c])) return true;
+      return false;
+    };
     for (const RGB& s : samples)
-      if (!(s == samples.front()) && warned_.insert(m).second) {
+      if (differs(s, samples.front()) && warned_.insert(m).second) {
         warn(primitive.loc,
              "radiosity: this shape's reflectance varies over its surface; each patch takes "
              "its average");
@@ -131,10 +137,11 @@ class ResponseReader {
       if (!s.empty()) s += ", ";
       s += name;
     };
+    add(kDiffuse, "diffuse");
     add(kGlossy, "glossy");
     add(kSpecular, "specular");
     add(kTransmission, "transmissive");
-    return s.empty() ? "no diffuse lobe" : s;
+    return s.empty() ? "no lobe" : s;
   }
 
   ScratchBuffer scratch_;
