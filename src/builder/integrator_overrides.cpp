@@ -34,12 +34,7 @@ void switch_integrator(SceneEntity& integrator, const std::string& name) {
   if (!info)
     throw_error(cli, "--integrator: unknown integrator '{}'; available: {}", name,
                 integrator_registry().names());
-  std::vector<Parameter> kept;
-  for (const Parameter& p : integrator.params.parameters()) {
-    const ParamSpec* spec = declared_param(info, p.name);
-    if (spec && spec->type == param_type_name(p.type)) kept.push_back(p);
-  }
-  integrator.params = ParamDict(std::move(kept), integrator.params.loc());
+  integrator.params = declared_params(integrator.params, info);
   integrator.name = name;
 }
 

@@ -104,12 +104,7 @@ void switch_sampler(SceneEntity& sampler, const std::string& name) {
                 sampler_registry().names());
   float spp = requested_samples(sampler);
   std::string old_name = sampler.name;
-  std::vector<Parameter> kept;
-  for (const Parameter& p : sampler.params.parameters()) {
-    const ParamSpec* spec = declared_param(info, p.name);
-    if (spec && spec->type == param_type_name(p.type)) kept.push_back(p);
-  }
-  sampler.params = ParamDict(std::move(kept), sampler.params.loc());
+  sampler.params = declared_params(sampler.params, info);
   sampler.name = name;
   if (spp > 0) set_spp(sampler, spp);
   if (!old_name.empty() && declared_param(info, "base") && !is_adaptive(old_name))

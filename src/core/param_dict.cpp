@@ -18,6 +18,15 @@ const ParamSpec* declared_param(const PluginInfo* info, const std::string& name)
   return nullptr;
 }
 
+ParamDict declared_params(const ParamDict& params, const PluginInfo* info) {
+  std::vector<Parameter> kept;
+  for (const Parameter& p : params.parameters()) {
+    const ParamSpec* spec = declared_param(info, p.name);
+    if (spec && spec->type == param_type_name(p.type)) kept.push_back(p);
+  }
+  return ParamDict(std::move(kept), params.loc());
+}
+
 std::optional<ParamType> parse_param_type(const std::string& n) {
   if (n == "integer") return ParamType::Integer;
   if (n == "float") return ParamType::Float;

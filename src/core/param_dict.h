@@ -50,6 +50,11 @@ struct PluginInfo {
 // The parameter `name` that plugin `info` declares; null if it does not (or info is null).
 const ParamSpec* declared_param(const PluginInfo* info, const std::string& name);
 
+class ParamDict;
+// The parameters of `params` that plugin `info` declares with the same type (what carries
+// over when the command line switches a scene to another plugin of the kind).
+ParamDict declared_params(const ParamDict& params, const PluginInfo* info);
+
 class ParamDict {
  public:
   ParamDict() = default;
