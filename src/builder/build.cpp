@@ -112,7 +112,7 @@ void add_shape(const SceneDescription& d, const ShapeEntity& s, const NamedTextu
   auto geometries = shape_registry().create(s.name, s.params, ctx, s.loc);
   auto material = materials.resolve(s.material);
   for (auto& g : geometries) {
-    Primitive prim{g, material.get(), {}, one_sided, alpha};
+    Primitive prim{g, material.get(), {}, one_sided, alpha, material->has_bsdf()};
     if (s.area_light >= 0 && lights) {
       const SceneEntity& al = d.area_lights.at(s.area_light);
       for (size_t i = 0; i < g->primitive_count(); ++i) {

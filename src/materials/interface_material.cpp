@@ -8,6 +8,7 @@ namespace {
 class InterfaceMaterial final : public Material {
  public:
   BSDF bsdf(const SurfaceInteraction&, float, ScratchBuffer&) const override { return {}; }
+  bool has_bsdf() const override { return false; }
 };
 
 const Registrar kRegistrar(

@@ -22,6 +22,10 @@ class Material {
   virtual BSDF bsdf(const SurfaceInteraction& si, float u, ScratchBuffer& scratch) const = 0;
   // Whether bsdf() reads `u`: callers need not make one (a hash per hit) for other materials.
   bool uses_choice() const { return uses_choice_; }
+  // False for a material whose bsdf() is always empty ("interface"): its surfaces only bound
+  // media, so every ray goes through them, shadow rays included, as pbrt-v4's shadow test
+  // skips surfaces without a material.
+  virtual bool has_bsdf() const { return true; }
 
  protected:
   explicit Material(bool uses_choice = false) : uses_choice_(uses_choice) {}

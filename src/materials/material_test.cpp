@@ -161,7 +161,12 @@ TEST(Material, MixChoosesByAmountAndInterfaceHasNoBSDF) {
   // The second material with probability amount: u below 0.25 picks the mirror.
   EXPECT_TRUE(mix->bsdf(hit(), 0.1f, scratch).flags() & kSpecular);
   EXPECT_TRUE(mix->bsdf(hit(), 0.9f, scratch).flags() & kDiffuse);
-  EXPECT_FALSE(f.make("interface", {})->bsdf(hit(), 0.5f, scratch));
+  auto interface = f.make("interface", {});
+  EXPECT_FALSE(interface->bsdf(hit(), 0.5f, scratch));
+  // Which is what the scene asks, to let shadow rays through it; a mix may still scatter.
+  EXPECT_FALSE(interface->has_bsdf());
+  EXPECT_TRUE(mix->has_bsdf());
+  EXPECT_TRUE(f.named["matte"]->has_bsdf());
   EXPECT_EQ(error_of(f, "mix", {string_param(ParamType::String, "materials", {"matte"}, 5)}),
             "s.pbrt:5:5: error: mix needs \"string materials\" with two names, not 1");
   EXPECT_EQ(error_of(f, "mix", {string_param(ParamType::String, "materials", {"matte", "x"}, 5)}),

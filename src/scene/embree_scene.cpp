@@ -82,6 +82,7 @@ void user_intersect(const RTCIntersectFunctionNArguments* args) {
 
 void user_occluded(const RTCOccludedFunctionNArguments* args) {
   const Primitive& primitive = primitive_of(args->geometryUserPtr);
+  if (!primitive.blocks_shadow_rays) return;
   for (unsigned i = 0; i < args->N; ++i) {
     if (args->valid[i] != -1) continue;
     if (visible_hit(primitive, int(args->primID), ray_from(args->ray, args->N, i),
@@ -103,6 +104,12 @@ void filter_hits(const RTCFilterFunctionNArguments* args) {
                        ray_from(args->ray, args->N, i), hit))
       args->valid[i] = 0;
   }
+}
+
+// Shadow rays of triangle meshes that do not block them: every candidate hit is rejected,
+// so traversal goes on behind the surface.
+void reject_hits(const RTCFilterFunctionNArguments* args) {
+  for (unsigned i = 0; i < args->N; ++i) args->valid[i] = 0;
 }
 
 }  // namespace
@@ -164,10 +171,12 @@ struct EmbreeScene::Impl {
         std::memcpy(vertices, mesh->positions.data(), mesh->positions.size() * sizeof(Point3));
       rtcSetSharedGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
                                  mesh->indices.data(), 0, 3 * sizeof(int), count);
-      if (primitive.one_sided || primitive.alpha) {
-        rtcSetGeometryIntersectFilterFunction(g, filter_hits);
+      bool filtered = primitive.one_sided || primitive.alpha;
+      if (filtered) rtcSetGeometryIntersectFilterFunction(g, filter_hits);
+      if (!primitive.blocks_shadow_rays)
+        rtcSetGeometryOccludedFilterFunction(g, reject_hits);
+      else if (filtered)
         rtcSetGeometryOccludedFilterFunction(g, filter_hits);
-      }
     } else {
       g = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_USER);
       rtcSetGeometryUserPrimitiveCount(g, unsigned(count));

@@ -25,6 +25,9 @@ struct Primitive {
   // below a (so a = 0 is never hit, and a ray meets the same surface every time). Null:
   // opaque. Evaluated in the geometry's own space (instance space inside an instance).
   std::shared_ptr<const Texture> alpha = nullptr;
+  // False for surfaces without a BSDF (Material::has_bsdf): occluded() ignores them, while
+  // intersect() still reports them (the integrator continues the ray through).
+  bool blocks_shadow_rays = true;
 };
 
 struct InstancePlacement {
@@ -45,7 +48,7 @@ class EmbreeScene {
 
   // Closest hit with t in (0, ray.tmax), in world space, with material and area light set.
   std::optional<SurfaceInteraction> intersect(const Ray& ray) const;
-  // True if anything blocks the segment t in (0, ray.tmax).
+  // True if a primitive that blocks shadow rays lies on the segment t in (0, ray.tmax).
   bool occluded(const Ray& ray) const;
   Bounds3 bounds() const;
 

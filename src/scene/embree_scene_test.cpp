@@ -24,8 +24,8 @@ Parameter numbers(ParamType type, const std::string& name, std::vector<double> v
 }
 
 // A unit right triangle in the plane z = 0 and a sphere of radius 1 at (0, 0, 5).
-std::shared_ptr<Geometry> triangle() {
-  return shape("trianglemesh", {numbers(ParamType::Point3, "P", {0, 0, 0, 1, 0, 0, 0, 1, 0})});
+std::shared_ptr<Geometry> triangle(const Transform& t = {}) {
+  return shape("trianglemesh", {numbers(ParamType::Point3, "P", {0, 0, 0, 1, 0, 0, 0, 1, 0})}, t);
 }
 std::shared_ptr<Geometry> sphere(const Transform& t = Transform::translate({0, 0, 5}),
                                  bool reverse_orientation = false) {
@@ -197,6 +197,34 @@ TEST(EmbreeScene, AlphaCutsSurfacesOutPerRay) {
   }
   EXPECT_NEAR(double(through) / n, 0.7, 3 * std::sqrt(0.21 / n));
   EXPECT_EQ(agree, n);
+}
+
+// Surfaces without a BSDF ("interface") are hit by rays but let shadow rays through, for
+// triangles (a filter) and analytic shapes (their own occlusion test) alike, in the world and
+// in instances; a blocker behind them still blocks. The triangle at z = 0, the sphere's front
+// at z = 4, a blocking triangle at z = 8.
+TEST(EmbreeScene, SurfacesWithoutBsdfLetShadowRaysThrough) {
+  auto primitives = [] {
+    return std::vector<Primitive>{{triangle(), kMaterial, {}, false, nullptr, false},
+                                  {sphere(), kMaterial, {}, false, nullptr, false},
+                                  {triangle(Transform::translate({0, 0, 8})), kMaterial, {}}};
+  };
+  auto check = [](const EmbreeScene& scene, const Vec3& offset, const char* where) {
+    Point3 o = Point3(0.25f, 0.25f, -2) + offset;
+    auto first = scene.intersect(Ray{o, {0, 0, 1}});
+    ASSERT_TRUE(first) << where;
+    EXPECT_NEAR(first->t, 2, 1e-5) << where;
+    auto sphere_hit = scene.intersect(Ray{o + Vec3(0, 0, 3), {0, 0, 1}});
+    ASSERT_TRUE(sphere_hit) << where;
+    EXPECT_NEAR(sphere_hit->t, 5 - std::sqrt(1 - 2 * 0.0625) - 1, 1e-5) << where;
+    EXPECT_FALSE(scene.occluded(Ray{o, {0, 0, 1}, 9.5f})) << where;  // to just before z = 8
+    EXPECT_TRUE(scene.occluded(Ray{o, {0, 0, 1}, 10.5f})) << where;  // past the blocker
+  };
+  check(EmbreeScene(primitives(), {}, {}), {}, "world");
+  std::map<std::string, std::vector<Primitive>> objects;
+  objects["glass"] = primitives();
+  check(EmbreeScene({}, std::move(objects), {{"glass", Transform::translate({0, 30, 0})}}),
+        {0, 30, 0}, "instance");
 }
 
 TEST(EmbreeScene, UnknownObjectIsAnError) {
