@@ -51,7 +51,9 @@ float sample_exponential(float u, float a) { return -std::log(1 - u) / a; }
 unsigned CoatedDiffuseBxDF::flags() const {
   unsigned f = kReflection;
   if (top_.is_specular()) f |= kSpecular;
-  if (bottom_.flags() & kDiffuse) f |= kDiffuse;
+  // A scattering medium makes the layer diffuse even over a black base (pbrt-v4's `|| albedo`):
+  // its light leaves in every direction.
+  if ((bottom_.flags() & kDiffuse) || !layer_.albedo.is_black()) f |= kDiffuse;
   else if (!top_.is_specular()) f |= kGlossy;
   return f;
 }

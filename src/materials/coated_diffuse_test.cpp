@@ -128,6 +128,37 @@ TEST(CoatedDiffuse, SampledWeightsMatchEvaluation) {
                             "smooth coating over a scattering medium");
 }
 
+// The path tracer samples lights only where the flags admit a non-specular lobe, yet weights
+// BSDF-sampled emission by MIS wherever a sample is non-specular: flags that hide a lobe lose
+// its direct light. A smooth coat over a black base scatters non-specularly only through the
+// medium between them, and then in every direction (pbrt-v4: `|| albedo`).
+TEST(CoatedDiffuse, FlagsNameEveryLobeItSamples) {
+  auto non_specular_samples = [](const CoatedDiffuseBxDF& bxdf) {
+    PCG32 rng(5, 3);
+    int n = 0;
+    for (int i = 0; i < 10000; ++i) {
+      auto s = bxdf.sample_f(direction_deg(30), rng.uniform(), {rng.uniform(), rng.uniform()},
+                             TransportMode::Radiance);
+      n += s && !s->is_specular();
+    }
+    return n;
+  };
+  Vec3 wo = direction_deg(30, 0), wi = direction_deg(50, 120);  // not the mirror direction
+  LayerSettings medium;
+  medium.thickness = 0.1f;
+  medium.albedo = RGB(0.8f);
+  medium.samples = 32;  // f() is a random-walk estimate: one walk rarely scatters
+  CoatedDiffuseBxDF scattering = coated(1.5f, 0, 0, medium);
+  EXPECT_GT(non_specular_samples(scattering), 0);
+  EXPECT_GT(scattering.f(wo, wi, TransportMode::Radiance).g, 0);
+  EXPECT_EQ(scattering.flags(), unsigned(kReflection | kSpecular | kDiffuse));
+  // Without the medium only the coat's mirror reflection is left.
+  CoatedDiffuseBxDF clear = coated(1.5f, 0, 0, thin_layer());
+  EXPECT_EQ(non_specular_samples(clear), 0);
+  EXPECT_TRUE(clear.f(wo, wi, TransportMode::Radiance).is_black());
+  EXPECT_EQ(clear.flags(), unsigned(kReflection | kSpecular));
+}
+
 TEST(CoatedDiffuse, EstimatesAreDeterministicAndReciprocalOnAverage) {
   LayerSettings layer = thin_layer();
   layer.samples = 256;
