@@ -33,9 +33,12 @@ class UniformInfiniteLight final : public Light {
 
 // Radiance from an image: square images use the equal-area octahedral map, 2:1 images the
 // equirectangular one (lights/sphere_mapping.h), in light space. Pixels are looked up without
-// filtering, as pbrt-v4 does, and sampled in proportion to luminance (times sin(theta) for the
-// equirectangular map), so the sampling pdf follows the radiance exactly. The light-to-world
-// transform is taken to be a rotation, possibly mirrored or uniformly scaled (as in pbrt-v4).
+// filtering, as pbrt-v4 does, and sampled by luminance times solid angle: exactly in
+// proportion to luminance for the equal-area map, whose pixels subtend equal solid angles;
+// approximately for the equirectangular one, whose rows are weighted by sin(theta) at their
+// centres while the solid-angle density within a pixel still varies as 1 / sin(theta). The
+// light-to-world transform is taken to be a rotation, possibly mirrored or uniformly scaled
+// (as in pbrt-v4).
 class ImageInfiniteLight final : public Light {
  public:
   // Throws std::invalid_argument if the image is neither square nor 2:1.

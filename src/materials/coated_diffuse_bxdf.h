@@ -1,8 +1,9 @@
 // A diffuse base under a dielectric coating, with an optional scattering medium between
 // them: pbrt-v4's stochastic layered BSDF (after Guo et al. 2018, "Position-Free Monte Carlo
-// Simulation for Arbitrary Layered BSDFs"). f() and pdf() are unbiased random-walk estimates
-// and sample_f() returns a path weight with a proportional pdf, so integrators must call pdf()
-// for MIS weights (BSDFSample::pdf_is_proportional). The walk's random numbers come from a
+// Simulation for Arbitrary Layered BSDFs"). f() is a random-walk estimate (unbiased up to the
+// walk's depth limit); sample_f() returns a path weight with a pdf only proportional to the
+// density, and pdf() is an approximation of that density for MIS weights, which integrators
+// must call instead (BSDFSample::pdf_is_proportional). The walk's random numbers come from a
 // generator seeded by the directions, so each call is deterministic.
 #pragma once
 
