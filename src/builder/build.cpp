@@ -115,8 +115,9 @@ void add_shape(const SceneDescription& d, const ShapeEntity& s, const NamedTextu
     Primitive prim{g, material.get(), {}, one_sided, alpha, material->has_bsdf()};
     if (s.area_light >= 0 && lights) {
       const SceneEntity& al = d.area_lights.at(s.area_light);
+      float area = g->total_area();
       for (size_t i = 0; i < g->primitive_count(); ++i) {
-        AreaLightContext actx{g, int(i), s.object_to_world, d.search_directory, alpha};
+        AreaLightContext actx{g, int(i), s.object_to_world, d.search_directory, alpha, area};
         auto light = area_light_registry().create(al.name, al.params, actx, al.loc);
         prim.area_lights.push_back(light.get());
         lights->push_back(std::move(light));

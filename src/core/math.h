@@ -24,7 +24,6 @@ inline float radians(float deg) { return deg * (kPi / 180.0f); }
 inline float degrees(float rad) { return rad * (180.0f / kPi); }
 inline float safe_sqrt(float v) { return std::sqrt(std::max(0.0f, v)); }
 inline float safe_acos(float v) { return std::acos(std::clamp(v, -1.0f, 1.0f)); }
-inline float safe_asin(float v) { return std::asin(std::clamp(v, -1.0f, 1.0f)); }
 
 struct Vec2 {
   float x = 0, y = 0;

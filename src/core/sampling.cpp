@@ -39,13 +39,6 @@ Vec3 sample_uniform_sphere(Point2 u) {
   return {r * std::cos(phi), r * std::sin(phi), z};
 }
 
-Vec3 sample_uniform_cone(Point2 u, float cos_theta_max) {
-  float cos_t = (1 - u.x) + u.x * cos_theta_max;
-  float sin_t = safe_sqrt(1 - cos_t * cos_t);
-  float phi = u.y * 2 * kPi;
-  return spherical_direction(sin_t, cos_t, phi);
-}
-
 std::array<float, 3> sample_uniform_triangle(Point2 u) {
   // Heitz 2019's low-distortion square-to-triangle map.
   float b0, b1;
@@ -103,8 +96,6 @@ float PiecewiseConstant1D::pdf(float x) const {
   size_t o = std::min(size_t((x - min_) / (max_ - min_) * size()), size() - 1);
   return integral_ > 0 ? func_[o] / integral_ : 1 / (max_ - min_);
 }
-
-float PiecewiseConstant1D::cell_pmf(int i) const { return cdf_[i + 1] - cdf_[i]; }
 
 PiecewiseConstant2D::PiecewiseConstant2D(std::span<const float> f, int nu, int nv, Bounds2 domain)
     : domain_(domain) {

@@ -17,8 +17,6 @@ Vec3 sample_uniform_hemisphere(Point2 u);  // pdf 1/(2 pi)
 inline float uniform_hemisphere_pdf() { return kInv2Pi; }
 Vec3 sample_uniform_sphere(Point2 u);  // pdf 1/(4 pi)
 inline float uniform_sphere_pdf() { return kInv4Pi; }
-Vec3 sample_uniform_cone(Point2 u, float cos_theta_max);  // pdf 1/(2 pi (1 - cos_theta_max))
-inline float uniform_cone_pdf(float cos_theta_max) { return 1 / (2 * kPi * (1 - cos_theta_max)); }
 // Barycentrics (b0, b1, b2) uniformly distributed over a triangle.
 std::array<float, 3> sample_uniform_triangle(Point2 u);
 
@@ -39,7 +37,6 @@ class PiecewiseConstant1D {
   float pdf(float x) const;
   size_t size() const { return func_.size(); }
   float integral() const { return integral_; }
-  float cell_pmf(int i) const;  // probability of cell i
 
  private:
   size_t last_cell_at_or_below(float u) const;

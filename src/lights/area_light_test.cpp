@@ -85,7 +85,9 @@ std::shared_ptr<Light> make_area_light(std::shared_ptr<const Geometry> g, int pr
                                        std::shared_ptr<const Texture> alpha = nullptr) {
   ParamDict dict(std::move(params));
   return area_light_registry().create("diffuse", dict,
-                                      AreaLightContext{g, prim, {}, "", std::move(alpha)}, {});
+                                      AreaLightContext{g, prim, {}, "", std::move(alpha),
+                                                       g->total_area()},
+                                      {});
 }
 
 LightSampleContext at(const Point3& p, const Normal3& n = {}) { return {p, n, n}; }

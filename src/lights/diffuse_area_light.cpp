@@ -1,8 +1,6 @@
 // "diffuse" area light: constant radiance leaving one primitive of an emitting shape
 // (pbrt-v4's DiffuseAreaLight), nothing where the shape's alpha cuts it out. pbrt-v4's
 // "filename" (image-textured emission) is not supported.
-#include <mutex>
-
 #include "core/math.h"
 #include "core/rng.h"
 #include "lights/emission.h"
@@ -69,22 +67,6 @@ class DiffuseAreaLight final : public Light {
   std::shared_ptr<const Texture> alpha_;
 };
 
-// The area of all primitives of a shape. The scene creates the lights of one shape's primitives
-// in a row, so the sum is kept for the last shape rather than recomputed per primitive.
-float shape_area(const std::shared_ptr<const Geometry>& geometry) {
-  static std::mutex mutex;
-  static std::weak_ptr<const Geometry> last;
-  static double last_area = 0;
-  std::lock_guard lock(mutex);
-  if (last.lock() != geometry) {
-    double area = 0;
-    for (size_t i = 0; i < geometry->primitive_count(); ++i) area += geometry->area(int(i));
-    last = geometry;
-    last_area = area;
-  }
-  return float(last_area);
-}
-
 const Registrar kRegistrar(
     area_light_registry(),
     PluginInfo{"", "diffuse", "Uniform emission from the surface of a shape",
@@ -98,7 +80,7 @@ const Registrar kRegistrar(
       RGB L = read_emission(params, "L") * params.get_float("scale", 1);
       bool two_sided = params.get_bool("twosided", false);
       if (params.has("power")) {
-        float k_e = (two_sided ? 2 : 1) * kPi * shape_area(ctx.geometry);
+        float k_e = (two_sided ? 2 : 1) * kPi * ctx.shape_area;
         L *= target_scale(params, "power", k_e * L.luminance());
       }
       return std::make_shared<DiffuseAreaLight>(ctx.geometry, ctx.primitive, L, two_sided,

@@ -69,6 +69,7 @@ struct AreaLightContext {
   Transform object_to_world;
   std::string search_directory;
   std::shared_ptr<const Texture> alpha = nullptr;  // the shape's cut-out; null: opaque
+  float shape_area = 0;  // of all the geometry's primitives, which share a "power"
 };
 
 using AreaLightRegistry = Registry<std::shared_ptr<Light>, AreaLightContext>;

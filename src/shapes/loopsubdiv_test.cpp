@@ -15,12 +15,6 @@ std::vector<Parameter> octahedron(int levels) {
                        {0, 2, 4, 2, 1, 4, 1, 3, 4, 3, 0, 4, 2, 0, 5, 1, 2, 5, 3, 1, 5, 0, 3, 5})};
 }
 
-double total_area(const Geometry& g) {
-  double a = 0;
-  for (size_t i = 0; i < g.primitive_count(); ++i) a += g.area(int(i));
-  return a;
-}
-
 TEST(LoopSubdiv, RefinedCountsFollowLoopsRule) {
   // Each step: V' = V + E, E' = 2E + 3F, F' = 4F; the octahedron starts at 6, 12, 8.
   size_t v = 6, e = 12, f = 8;
@@ -59,9 +53,9 @@ TEST(LoopSubdiv, LimitSurfaceIsSmoothConvexAndOutward) {
 }
 
 TEST(LoopSubdiv, AreaConvergesWithLevels) {
-  double a2 = total_area(*make_shape("loopsubdiv", octahedron(2)));
-  double a3 = total_area(*make_shape("loopsubdiv", octahedron(3)));
-  double a4 = total_area(*make_shape("loopsubdiv", octahedron(4)));
+  double a2 = make_shape("loopsubdiv", octahedron(2))->total_area();
+  double a3 = make_shape("loopsubdiv", octahedron(3))->total_area();
+  double a4 = make_shape("loopsubdiv", octahedron(4))->total_area();
   EXPECT_LT(std::abs(a4 - a3), 0.5 * std::abs(a3 - a2));
   EXPECT_GT(a4, a3);  // inscribed polygons of a convex surface grow towards it
 }

@@ -143,7 +143,7 @@ TEST(PlyMeshShape, ResolvesAgainstTheSceneFolderAndReportsAtTheFilename) {
   auto g = test::make_shape("plymesh", {string_param("filename", "mesh.ply")}, ctx);
   ASSERT_TRUE(g->mesh());
   EXPECT_EQ(g->primitive_count(), 3u);
-  EXPECT_NEAR(g->area(0) + g->area(1) + g->area(2), 1.5, 1e-6);
+  EXPECT_NEAR(g->total_area(), 1.5, 1e-6);
 
   std::string message = test::scene_error([&] {
     test::make_shape("plymesh", {string_param("filename", "absent.ply", 5)}, ctx);

@@ -55,6 +55,12 @@ void transform_vertices(const Transform& object_to_world, std::vector<Point3>* p
   }
 }
 
+float Geometry::total_area() const {
+  double sum = 0;
+  for (size_t i = 0; i < primitive_count(); ++i) sum += area(int(i));
+  return float(sum);
+}
+
 float Geometry::pdf_area(int prim, const SurfaceInteraction&) const { return 1 / area(prim); }
 
 std::optional<ShapeSample> Geometry::sample_solid_angle(int prim, const Point3& ref,

@@ -65,6 +65,7 @@ class Geometry {
 
   // Area measure and uniform-by-area sampling of one primitive (for area lights).
   virtual float area(int prim) const = 0;
+  float total_area() const;  // of every primitive
   virtual ShapeSample sample(int prim, Point2 u) const = 0;
   // The per-area density of sample() at `hit`; 1 / area unless sampling is not uniform.
   virtual float pdf_area(int prim, const SurfaceInteraction& hit) const;
