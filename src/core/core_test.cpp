@@ -111,6 +111,24 @@ TEST(Color, ConstantSpectrumIsGreyAndBlackbodyOrdering) {
   EXPECT_GT(planck(500, 5800), planck(700, 5800));
 }
 
+// pbrt-v4 rejects a spectrum of one number ("Found odd number of values"): numbers are
+// (wavelength, value) pairs.
+TEST(ParamDict, SpectrumNumbersComeInWavelengthValuePairs) {
+  ParamDict pairs({number_param(ParamType::Spectrum, "eta", {300, 1.5, 800, 1.5}, 2)});
+  EXPECT_NEAR(pairs.get_rgb("eta")->g, 1.5f, 1e-5);
+  for (std::vector<double> odd : {std::vector<double>{1.5}, {300, 1.5, 800}}) {
+    ParamDict d({number_param(ParamType::Spectrum, "eta", odd, 3)});
+    try {
+      d.get_rgb("eta");
+      FAIL() << odd.size() << " values";
+    } catch (const SceneError& e) {
+      EXPECT_STREQ(e.what(),
+                   "s.pbrt:3:5: error: found an odd number of values for 'eta': a spectrum takes "
+                   "(wavelength, value) pairs, a named spectrum or a file");
+    }
+  }
+}
+
 TEST(Sampling, PiecewiseConstant1DInvertsItsCdf) {
   std::vector<float> f{1, 3, 0, 4};
   PiecewiseConstant1D d(f);

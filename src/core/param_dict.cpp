@@ -286,9 +286,12 @@ std::optional<RGB> ParamDict::get_rgb(const std::string& name, bool illuminant) 
         if (auto named = named_spectrum_rgb(p->strings[0])) return named;
         return read_spectrum_file(*p, p->strings[0]);
       }
-      if (p->numbers.size() == 1) return RGB(float(p->numbers[0]));  // constant spectrum
-      if (p->numbers.size() < 2 || p->numbers.size() % 2)
-        throw_error(p->loc, "parameter '{}' needs (wavelength, value) pairs", name);
+      // As pbrt-v4: numbers are (wavelength, value) pairs, so a single number is an error too.
+      if (p->numbers.empty() || p->numbers.size() % 2)
+        throw_error(p->loc,
+                    "found an odd number of values for '{}': a spectrum takes (wavelength, "
+                    "value) pairs, a named spectrum or a file",
+                    name);
       std::vector<float> lambda, values;
       for (size_t i = 0; i < p->numbers.size(); i += 2) {
         lambda.push_back(float(p->numbers[i]));
