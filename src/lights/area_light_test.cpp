@@ -2,9 +2,11 @@
 
 #include <cmath>
 
+#include "lights/lambert_test_util.h"
 #include "lights/light.h"
 #include "lights/test_support.h"
 #include "shapes/shape.h"
+#include "shapes/shape_test_util.h"
 
 namespace entropic {
 namespace {
@@ -132,6 +134,54 @@ TEST(DiffuseAreaLight, EstimatesTheAnalyticIrradianceBelowASquare) {
   }
   double expected = 3 * 4 * std::atan(1 / std::sqrt(2.0)) / std::sqrt(2.0);
   EXPECT_NEAR(sum / n, expected, 0.01 * expected);
+}
+
+// Lambert's formula agrees with the closed form of the square above.
+TEST(DiffuseAreaLight, LambertsFormulaGivesTheSquaresIrradiance) {
+  std::vector<Point3> square = {{-1, -1, 1}, {1, -1, 1}, {1, 1, 1}, {-1, 1, 1}};
+  EXPECT_NEAR(test::projected_solid_angle({0, 0, 0}, {0, 0, 1}, square),
+              4 * std::atan(1 / std::sqrt(2.0)) / std::sqrt(2.0), 1e-6);
+}
+
+// Real triangle lights (the trianglemesh plugin's geometry), facing the lit point: a large one
+// close by (sampled by solid angle, Arvo's method), a small one far away (sampled by area) and
+// a tilted one seen from a tilted surface. Their sampled irradiance estimates match Lambert's
+// formula within 1% (the estimates' standard errors are below 0.1% at 100,000 samples), and each
+// sample's pdf is the one pdf_li() gives MIS for the same point.
+TEST(DiffuseAreaLight, TriangleLightsGiveLambertsIrradiance) {
+  struct Case {
+    std::vector<Point3> triangle;  // wound so that its normal faces the origin
+    Vec3 n;                        // the lit surface's normal at the origin
+    float L;
+  };
+  const Case cases[] = {
+      {{{-1.5f, -1, 0.5f}, {0, 2, 0.7f}, {1.5f, -1, 0.5f}}, {0, 0, 1}, 2},
+      {{{2, 1, 5}, {2, 1.2f, 4.9f}, {2.2f, 1, 5.05f}}, {0, 0, 1}, 300},
+      {{{1, -1, 0.3f}, {0.5f, 0, 1.5f}, {1, 1, 0.3f}}, normalize(Vec3(0.5f, 0, 1)), 5},
+  };
+  for (const Case& c : cases) {
+    std::vector<double> P;
+    for (const Point3& p : c.triangle) P.insert(P.end(), {p.x, p.y, p.z});
+    auto triangle = test::make_shape("trianglemesh", {number_param(ParamType::Point3, "P", P)});
+    auto light = make_area_light(triangle, 0, {number_param(ParamType::RGB, "L", {c.L, c.L, c.L})});
+    LightSampleContext ctx = at({0, 0, 0}, Normal3(c.n));
+    Normal3 facing(normalize(cross(c.triangle[1] - c.triangle[0], c.triangle[2] - c.triangle[0])));
+    PCG32 rng(3, 4);
+    double sum = 0;
+    int n = 100000, mismatched = 0;
+    for (int i = 0; i < n; ++i) {
+      auto ls = light->sample_li(ctx, {rng.uniform(), rng.uniform()});
+      ASSERT_TRUE(ls);
+      sum += ls->L.g * dot(ls->wi, c.n) / ls->pdf;
+      SurfaceInteraction hit;
+      hit.p = ls->p_light;
+      hit.n = facing;
+      if (std::abs(light->pdf_li(ctx, ls->wi, &hit) - ls->pdf) > 1e-3f * ls->pdf) ++mismatched;
+    }
+    double expected = c.L * test::projected_solid_angle({0, 0, 0}, c.n, c.triangle);
+    EXPECT_NEAR(sum / n, expected, 0.01 * expected) << "L " << c.L;
+    EXPECT_EQ(mismatched, 0) << "L " << c.L;
+  }
 }
 
 TEST(DiffuseAreaLight, EmitsOnTheNormalSideUnlessTwoSided) {
