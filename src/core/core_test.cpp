@@ -116,17 +116,19 @@ TEST(Color, ConstantSpectrumIsGreyAndBlackbodyOrdering) {
 TEST(ParamDict, SpectrumNumbersComeInWavelengthValuePairs) {
   ParamDict pairs({number_param(ParamType::Spectrum, "eta", {300, 1.5, 800, 1.5}, 2)});
   EXPECT_NEAR(pairs.get_rgb("eta")->g, 1.5f, 1e-5);
-  for (std::vector<double> odd : {std::vector<double>{1.5}, {300, 1.5, 800}}) {
-    ParamDict d({number_param(ParamType::Spectrum, "eta", odd, 3)});
+  auto error_of = [](std::vector<double> values) -> std::string {
     try {
-      d.get_rgb("eta");
-      FAIL() << odd.size() << " values";
+      ParamDict({number_param(ParamType::Spectrum, "eta", std::move(values), 3)}).get_rgb("eta");
     } catch (const SceneError& e) {
-      EXPECT_STREQ(e.what(),
-                   "s.pbrt:3:5: error: found an odd number of values for 'eta': a spectrum takes "
-                   "(wavelength, value) pairs, a named spectrum or a file");
+      return e.what();
     }
-  }
+    return "no error";
+  };
+  const std::string pairs_needed =
+      " values for 'eta': a spectrum takes (wavelength, value) pairs, a named spectrum or a file";
+  EXPECT_EQ(error_of({1.5}), "s.pbrt:3:5: error: found an odd number of" + pairs_needed);
+  EXPECT_EQ(error_of({300, 1.5, 800}), "s.pbrt:3:5: error: found an odd number of" + pairs_needed);
+  EXPECT_EQ(error_of({}), "s.pbrt:3:5: error: found no" + pairs_needed);
 }
 
 TEST(Sampling, PiecewiseConstant1DInvertsItsCdf) {

@@ -289,9 +289,9 @@ std::optional<RGB> ParamDict::get_rgb(const std::string& name, bool illuminant) 
       // As pbrt-v4: numbers are (wavelength, value) pairs, so a single number is an error too.
       if (p->numbers.empty() || p->numbers.size() % 2)
         throw_error(p->loc,
-                    "found an odd number of values for '{}': a spectrum takes (wavelength, "
-                    "value) pairs, a named spectrum or a file",
-                    name);
+                    "found {} values for '{}': a spectrum takes (wavelength, value) pairs, a "
+                    "named spectrum or a file",
+                    p->numbers.empty() ? "no" : "an odd number of", name);
       std::vector<float> lambda, values;
       for (size_t i = 0; i < p->numbers.size(); i += 2) {
         lambda.push_back(float(p->numbers[i]));
