@@ -23,8 +23,8 @@ class Material {
   // Whether bsdf() reads `u`: callers need not make one (a hash per hit) for other materials.
   bool uses_choice() const { return uses_choice_; }
   // False for a material whose bsdf() is always empty ("interface"): its surfaces only bound
-  // media, so every ray goes through them, shadow rays included, as pbrt-v4's shadow test
-  // skips surfaces without a material.
+  // media, so every ray goes through them, shadow rays included, as the shadow rays of
+  // pbrt-v4's volpath skip surfaces without a material.
   virtual bool has_bsdf() const { return true; }
 
  protected:
