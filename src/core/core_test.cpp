@@ -111,6 +111,26 @@ TEST(Color, ConstantSpectrumIsGreyAndBlackbodyOrdering) {
   EXPECT_GT(planck(500, 5800), planck(700, 5800));
 }
 
+// pbrt-v4 rejects a spectrum of one number ("Found odd number of values"): numbers are
+// (wavelength, value) pairs.
+TEST(ParamDict, SpectrumNumbersComeInWavelengthValuePairs) {
+  ParamDict pairs({number_param(ParamType::Spectrum, "eta", {300, 1.5, 800, 1.5}, 2)});
+  EXPECT_NEAR(pairs.get_rgb("eta")->g, 1.5f, 1e-5);
+  auto error_of = [](std::vector<double> values) -> std::string {
+    try {
+      ParamDict({number_param(ParamType::Spectrum, "eta", std::move(values), 3)}).get_rgb("eta");
+    } catch (const SceneError& e) {
+      return e.what();
+    }
+    return "no error";
+  };
+  const std::string pairs_needed =
+      " values for 'eta': a spectrum takes (wavelength, value) pairs, a named spectrum or a file";
+  EXPECT_EQ(error_of({1.5}), "s.pbrt:3:5: error: found an odd number of" + pairs_needed);
+  EXPECT_EQ(error_of({300, 1.5, 800}), "s.pbrt:3:5: error: found an odd number of" + pairs_needed);
+  EXPECT_EQ(error_of({}), "s.pbrt:3:5: error: found no" + pairs_needed);
+}
+
 TEST(Sampling, PiecewiseConstant1DInvertsItsCdf) {
   std::vector<float> f{1, 3, 0, 4};
   PiecewiseConstant1D d(f);

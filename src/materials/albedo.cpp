@@ -81,6 +81,7 @@ RGB hemispherical_albedo(const Material& material, SurfaceInteraction si, const 
 }
 
 std::shared_ptr<const Material> diffuse_version(std::shared_ptr<const Material> material) {
+  if (!material->has_bsdf()) return material;  // "interface": light passes, as before
   ScratchBuffer scratch;
   SurfaceInteraction si = canonical_point();
   if (lambertian_reflectance(*material, si, si.n, scratch)) return material;

@@ -27,7 +27,8 @@ std::optional<RGB> lambertian_reflectance(const Material& material, SurfaceInter
 RGB hemispherical_albedo(const Material& material, SurfaceInteraction si, const Vec3& wo,
                          ScratchBuffer& scratch);
 
-// `material` as a Lambertian surface: a purely diffuse material unchanged (its textures too),
+// `material` as a Lambertian surface: a purely diffuse material or one without a BSDF
+// (interface) unchanged (textures too),
 // any other one diffuse with its hemispherical albedo at normal incidence on a canonical point
 // (an untextured approximation of what the radiosity integrator averages per patch).
 std::shared_ptr<const Material> diffuse_version(std::shared_ptr<const Material> material);

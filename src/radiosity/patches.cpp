@@ -68,11 +68,7 @@ struct SurfaceResponse {
 class ResponseReader {
  public:
   // Whether radiosity can mesh the material (it has a BSDF: not "interface").
-  bool meshable(const Material* material, const SurfaceInteraction& si) {
-    if (!material) return false;
-    scratch_.reset();
-    return bool(material->bsdf(si, 0.5f, scratch_));
-  }
+  static bool meshable(const Material* material) { return material && material->has_bsdf(); }
 
   // The average response over surface points `si` (with their area lights).
   SurfaceResponse average(const Primitive& primitive, const std::vector<SurfaceInteraction>& points,
@@ -227,8 +223,7 @@ PatchScene::PatchScene(const Scene& scene, const PatchOptions& options) {
     const Geometry& g = *primitive.geometry;
     const Transform& T = placed.to_world;
     if (g.primitive_count() == 0) continue;
-    SurfaceInteraction probe = surface_point(g.sample(0, {0.5f, 0.5f}), T);
-    if (!reader.meshable(primitive.material, probe)) {
+    if (!ResponseReader::meshable(primitive.material)) {
       ++stats_.pass_through;
       continue;
     }

@@ -262,7 +262,7 @@ std::shared_ptr<Integrator> create(const ParamDict& params, const IntegratorCont
     if (!(min_area >= 0)) throw_error(params.find("minarea")->loc, "'minarea' must be >= 0");
     s.min_area = min_area;
   }
-  s.solve.max_iterations = params.get_int("maxiterations", 30);
+  s.solve.max_iterations = params.get_int("maxiterations", 50);
   if (s.solve.max_iterations < 1)
     throw_error(params.find("maxiterations")->loc, "'maxiterations' must be at least 1");
   s.solve.seed = uint64_t(params.get_int("seed", 0));
@@ -297,7 +297,7 @@ const Registrar kRegistrar(
                 {"targetelements", "integer", "10000",
                  "instead of epsilon: end with this many leaf elements (the threshold is found)"},
                 {"minarea", "float", "", "no element smaller; default 1e-6 of the total area"},
-                {"maxiterations", "integer", "30", "iterations at most"},
+                {"maxiterations", "integer", "50", "iterations at most"},
                 {"seed", "integer", "0", "random seed of the solution"},
                 {"divisions", "integer", "8",
                  "spheres, disks, cylinders and curved patches become divisions^2 patches"},

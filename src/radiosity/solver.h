@@ -17,7 +17,7 @@ struct SolverSettings {
   std::optional<double> epsilon;   // the oracle threshold, or
   size_t target_elements = 0;      // the number of leaf elements to end with (then no epsilon)
   double min_area = 0;             // elements are not split below this area
-  int max_iterations = 30;
+  int max_iterations = 50;
   double tolerance = 1e-3;         // galerkin: relative change of the power that ends iterating
   uint64_t seed = 0;
   bool quiet = false;

@@ -300,7 +300,9 @@ SolverStats StochasticSolver::run() {
   // of all the power still to be shot.
   double ratio = area > 0 ? std::clamp(rho_area / area, 0.0, 0.95) : 0;
   uint64_t remaining = settings_.rays;
-  uint64_t min_batch = std::max<uint64_t>(1000, settings_.rays / 100);
+  // Iterating until a thousandth of the rays is left leaves about that share of the power
+  // unshot (the solution's truncation bias, reported as unshot_fraction).
+  uint64_t min_batch = std::max<uint64_t>(1000, settings_.rays / 1000);
   double shot_total = 0, epsilon = settings_.epsilon.value_or(0);
   ProgressReporter progress(int64_t(settings_.rays), "radiosity", settings_.quiet);
   for (int iteration = 0; iteration < settings_.max_iterations && remaining > 0; ++iteration) {
