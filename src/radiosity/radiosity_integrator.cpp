@@ -208,8 +208,10 @@ class RadiosityIntegrator final : public RayIntegrator {
                     p.zero_area, p.pass_through, p.non_planar),
         fmt::format("elements         {} leaves ({} with radiosity), {} in all", tree_->leaf_count(),
                     lit, tree_->size()),
-        fmt::format("oracle           {} links evaluated, {} lines each, epsilon {:.6g}",
-                    s.oracle_calls, settings_.oracle->lines(), s.epsilon),
+        fmt::format("oracle           {} links evaluated, {} lines each, last epsilon {:.6g}; its "
+                    "kernels {:.1f}% of the refinement's thread time",
+                    s.oracle_calls, settings_.oracle->lines(), s.epsilon,
+                    s.refine_thread_seconds > 0 ? 100 * s.oracle_seconds / s.refine_thread_seconds : 0),
         fmt::format("rays             {} power distribution ({} left the scene), {} form factors",
                     s.power_rays, s.escaped_rays, s.form_factor_rays),
         fmt::format("iterations       {} (power left unshot: {:.3g}% of the emitted)", s.iterations,

@@ -34,6 +34,9 @@ struct SolverStats {
   uint64_t at_min_area = 0;       // leaves too small to split (minarea or the deepest level)
   double epsilon = 0;             // the threshold used (found, with target_elements)
   double shoot_seconds = 0, refine_seconds = 0, push_pull_seconds = 0;
+  // Thread-seconds of the refinement and, within it, of the oracles' kernels alone (beyond
+  // their form-factor rays): the oracle's own cost.
+  double refine_thread_seconds = 0, oracle_seconds = 0;
   double unshot_fraction = 0;     // stochastic: power left unshot at the end / power emitted
 };
 

@@ -165,6 +165,7 @@ void StochasticSolver::shoot(const std::vector<Source>& sources, uint64_t rays, 
 
 float StochasticSolver::evaluate(Candidate& c, const std::vector<Source>& sources,
                                  SolverStats& local) {
+  auto t0 = Clock::now();
   const Element& node = tree_[c.node];
   int level = node.level;
   if (!splittable(c.node)) {
@@ -183,7 +184,10 @@ float StochasticSolver::evaluate(Candidate& c, const std::vector<Source>& source
     const Element& source = tree_[sources[s].element];
     sampler_.sample(node, source, oracle_.lines(), oracle_.points(), &samples);
     OracleInput in{node.area, source.area, scene_.total_area(), samples.F, samples.point_factors};
-    float value = float(rho * oracle_.kernel(in) * scalar_of(sources[s].unshot));
+    auto k0 = Clock::now();
+    double kernel = oracle_.kernel(in);
+    local.oracle_seconds += since(k0);
+    float value = float(rho * kernel * scalar_of(sources[s].unshot));
     ++local.oracle_calls;
     for (; i < c.hits.size() && hits_[c.hits[i]].source == s; ++i) {
       Hit& h = hits_[c.hits[i]];
@@ -193,11 +197,14 @@ float StochasticSolver::evaluate(Candidate& c, const std::vector<Source>& source
   }
   local.form_factor_rays += samples.rays;
   local.singular_pairs += samples.singular;
+  local.refine_thread_seconds += since(t0);
   return priority;
 }
 
 void StochasticSolver::refine(const std::vector<Source>& sources, size_t leaf_target,
                               double* epsilon) {
+  auto start = Clock::now();
+  double parallel_seconds = 0;  // wall time of the parallel kernel evaluations
   bool fixed = settings_.epsilon.has_value();
   std::vector<std::unique_ptr<Candidate>> store;
   std::priority_queue<Candidate*, std::vector<Candidate*>, ByPriority> queue;
@@ -205,13 +212,17 @@ void StochasticSolver::refine(const std::vector<Source>& sources, size_t leaf_ta
   // Evaluates new candidates in parallel, then queues them in order.
   auto admit = [&](std::vector<std::unique_ptr<Candidate>>& fresh) {
     std::vector<SolverStats> local(fresh.size());
+    auto t0 = Clock::now();
     tbb::parallel_for(size_t(0), fresh.size(), [&](size_t i) {
       fresh[i]->priority = evaluate(*fresh[i], sources, local[i]);
     });
+    parallel_seconds += since(t0);
     for (size_t i = 0; i < fresh.size(); ++i) {
       stats_.oracle_calls += local[i].oracle_calls;
       stats_.form_factor_rays += local[i].form_factor_rays;
       stats_.singular_pairs += local[i].singular_pairs;
+      stats_.oracle_seconds += local[i].oracle_seconds;
+      stats_.refine_thread_seconds += local[i].refine_thread_seconds;
       if (fresh[i]->priority != kNoValue && (!fixed || fresh[i]->priority >= *epsilon))
         queue.push(fresh[i].get());
       store.push_back(std::move(fresh[i]));
@@ -269,6 +280,8 @@ void StochasticSolver::refine(const std::vector<Source>& sources, size_t leaf_ta
     admit(fresh);
   }
   if (!fixed) *epsilon = last;
+  // The serial rest (queueing, splitting, routing hits) counts once.
+  stats_.refine_thread_seconds += since(start) - parallel_seconds;
 }
 
 void StochasticSolver::deposit(double epsilon) {
