@@ -2,6 +2,9 @@
 BUILD_DIR ?= build
 JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?=
+# ccache (when installed) then hashes paths relative to the checkout, so clones elsewhere reuse
+# each other's objects.
+export CCACHE_BASEDIR ?= $(CURDIR)
 
 .PHONY: render test deps configure build
 
