@@ -58,6 +58,8 @@ std::optional<std::array<Point3, 4>> flat_bilinear_quad(const Geometry& g, int p
   return q;
 }
 
+}  // namespace
+
 // What a point of a shape reflects and emits, as radiosity models it.
 struct SurfaceResponse {
   RGB rho_front, rho_back, e_front, e_back;
@@ -144,6 +146,8 @@ class ResponseReader {
   std::set<const Material*> warned_;  // one warning per material
 };
 
+namespace {
+
 // A surface point of a shape sample taken to the world, as materials and lights read it.
 SurfaceInteraction surface_point(const ShapeSample& s, const Transform& to_world) {
   SurfaceInteraction si;
@@ -219,119 +223,120 @@ PatchScene::PatchScene(const Scene& scene, const PatchOptions& options) {
   ResponseReader reader;
   float scale = std::max(1e-6f, length(scene.bounds().max - scene.bounds().min));
   for (const PlacedPrimitive& placed : scene.geometry->placed_primitives()) {
-    const Primitive& primitive = *placed.primitive;
-    const Geometry& g = *primitive.geometry;
-    const Transform& T = placed.to_world;
-    if (g.primitive_count() == 0) continue;
-    if (!ResponseReader::meshable(primitive.material)) {
+    if (placed.primitive->geometry->primitive_count() == 0) continue;
+    if (!ResponseReader::meshable(placed.primitive->material)) {
       ++stats_.pass_through;
       continue;
     }
-    auto light_of = [&](int prim) {
-      return primitive.area_lights.empty() ? nullptr : primitive.area_lights[prim];
-    };
-    if (const TriangleMesh* mesh = g.mesh()) {
-      auto corner = [&](size_t tri, int k) { return T.point(mesh->positions[mesh->indices[3 * tri + k]]); };
-      auto triangle = [&](size_t tri) {
-        // Geometric orientation as the hit records give it (flips applied).
-        Point3 v0 = corner(tri, 0), v1 = corner(tri, 1), v2 = corner(tri, 2);
-        Normal3 n = normalize(T.normal(g.sample(int(tri), {0.3f, 0.3f}).n));
-        if (dot(cross(v1 - v0, v2 - v0), n) < 0) std::swap(v1, v2);
-        return std::array<Point3, 4>{v0, v1, v2, v2};
-      };
-      size_t count = mesh->triangle_count();
-      for (size_t tri = 0; tri < count; ++tri) {
-        std::array<Point3, 4> v = triangle(tri);
-        int corners = 3;
-        std::vector<SurfaceInteraction> points = cell_points(g, int(tri), T, {0, 0}, {1, 1});
-        // Two consecutive triangles sharing an edge in one plane were one quad of the input
-        // (MGF faces, quads of meshes): mesh them as that quad.
-        bool next_alike = tri + 1 < count &&
-                          (light_of(int(tri)) == nullptr) == (light_of(int(tri + 1)) == nullptr);
-        if (next_alike) {
-          std::array<Point3, 4> w = triangle(tri + 1);
-          for (int i = 0; i < 3 && corners == 3; ++i) {
-            const Point3 &p = v[i], &q = v[(i + 1) % 3], &r = v[(i + 2) % 3];
-            for (int j = 0; j < 3; ++j) {
-              if (!(w[j] == q && w[(j + 1) % 3] == p)) continue;
-              std::array<Point3, 4> quad{q, r, p, w[(j + 2) % 3]};
-              if (is_planar_convex(quad, scale)) {
-                v = quad;
-                corners = 4;
-                auto more = cell_points(g, int(tri + 1), T, {0, 0}, {1, 1});
-                points.insert(points.end(), more.begin(), more.end());
-              }
-              break;
-            }
-          }
-        }
-        SurfaceResponse r = reader.average(primitive, points, light_of(int(tri)));
-        add_polygon(v, corners, r.rho_front, r.rho_back, r.e_front, r.e_back, primitive.one_sided);
-        if (corners == 4) ++tri;
-      }
-      continue;
-    }
-    // Analytic surfaces: a grid over their sampling domain (one cell for a flat bilinear
-    // quad); rows that collapse to a point (poles, disk centres) give triangles, cells that
-    // are not planar two triangles.
-    int divisions = std::max(1, options.divisions);
-    for (size_t prim = 0; prim < g.primitive_count(); ++prim) {
-      std::optional<std::array<Point3, 4>> flat = flat_bilinear_quad(g, int(prim), T, scale);
-      int n = flat ? 1 : divisions;
-      auto at = [&](int i, int j) {
-        return T.point(g.sample(int(prim), {float(i) / n, float(j) / n}).p);
-      };
-      for (int i = 0; i < n; ++i)
-        for (int j = 0; j < n; ++j) {
-          Point2 lo(float(i) / n, float(j) / n), hi(float(i + 1) / n, float(j + 1) / n);
-          std::array<Point3, 4> cell{at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j + 1)};
-          std::vector<SurfaceInteraction> points = cell_points(g, int(prim), T, lo, hi);
-          SurfaceResponse r = reader.average(primitive, points, light_of(int(prim)));
-          Normal3 outward = points.front().n;
-          // Drop repeated corners (a pole), then orient by the surface's normal.
-          std::array<Point3, 4> v;
-          int count = 0;
-          float eps = 1e-6f * scale;
-          for (int k = 0; k < 4; ++k)
-            if (count == 0 || distance(cell[k], v[count - 1]) > eps) v[count++] = cell[k];
-          if (count == 4 && distance(v[3], v[0]) <= eps) count = 3;
-          if (count < 3) {
-            ++stats_.zero_area;
-            continue;
-          }
-          if (dot(polygon_normal(v, count), outward) < 0) {
-            std::swap(v[1], v[count - 1]);
-          }
-          if (count == 4 && !is_planar_convex(v, scale)) {
-            ++stats_.non_planar;
-            add_polygon({v[0], v[1], v[2], v[2]}, 3, r.rho_front, r.rho_back, r.e_front, r.e_back,
-                        primitive.one_sided);
-            add_polygon({v[0], v[2], v[3], v[3]}, 3, r.rho_front, r.rho_back, r.e_front, r.e_back,
-                        primitive.one_sided);
-            continue;
-          }
-          add_polygon(v, count, r.rho_front, r.rho_back, r.e_front, r.e_back, primitive.one_sided);
-        }
-    }
+    if (placed.primitive->geometry->mesh())
+      add_mesh(placed, reader, scale);
+    else
+      add_analytic(placed, reader, scale, std::max(1, options.divisions));
   }
   build_geometry();
+}
+
+// Triangles, and two consecutive triangles sharing an edge in one plane as the quad of the
+// input they were (MGF faces, quads of meshes).
+void PatchScene::add_mesh(const PlacedPrimitive& placed, ResponseReader& reader, float scale) {
+  const Primitive& primitive = *placed.primitive;
+  const Geometry& g = *primitive.geometry;
+  const TriangleMesh& mesh = *g.mesh();
+  const Transform& T = placed.to_world;
+  auto light_of = [&](size_t prim) {
+    return primitive.area_lights.empty() ? nullptr : primitive.area_lights[prim];
+  };
+  auto triangle = [&](size_t tri) {
+    auto corner = [&](int k) { return T.point(mesh.positions[mesh.indices[3 * tri + k]]); };
+    // Geometric orientation as the hit records give it (flips applied).
+    Point3 v0 = corner(0), v1 = corner(1), v2 = corner(2);
+    Normal3 n = normalize(T.normal(g.sample(int(tri), {0.3f, 0.3f}).n));
+    if (dot(cross(v1 - v0, v2 - v0), n) < 0) std::swap(v1, v2);
+    return std::array<Point3, 4>{v0, v1, v2, v2};
+  };
+  size_t count = mesh.triangle_count();
+  for (size_t tri = 0; tri < count; ++tri) {
+    std::array<Point3, 4> v = triangle(tri);
+    int corners = 3;
+    std::vector<SurfaceInteraction> points = cell_points(g, int(tri), T, {0, 0}, {1, 1});
+    bool next_alike = tri + 1 < count && (light_of(tri) == nullptr) == (light_of(tri + 1) == nullptr);
+    if (next_alike) {
+      std::array<Point3, 4> w = triangle(tri + 1);
+      for (int i = 0; i < 3 && corners == 3; ++i) {
+        const Point3 &p = v[i], &q = v[(i + 1) % 3], &r = v[(i + 2) % 3];
+        for (int j = 0; j < 3; ++j) {
+          if (!(w[j] == q && w[(j + 1) % 3] == p)) continue;
+          std::array<Point3, 4> quad{q, r, p, w[(j + 2) % 3]};
+          if (is_planar_convex(quad, scale)) {
+            v = quad;
+            corners = 4;
+            auto more = cell_points(g, int(tri + 1), T, {0, 0}, {1, 1});
+            points.insert(points.end(), more.begin(), more.end());
+          }
+          break;
+        }
+      }
+    }
+    SurfaceResponse r = reader.average(primitive, points, light_of(tri));
+    add_polygon(v, corners, r, primitive.one_sided);
+    if (corners == 4) ++tri;
+  }
+}
+
+// A grid over the sampling domain (one cell for a flat bilinear quad); rows that collapse to
+// a point (poles, disk centres) give triangles, cells that are not planar two triangles.
+void PatchScene::add_analytic(const PlacedPrimitive& placed, ResponseReader& reader, float scale,
+                              int divisions) {
+  const Primitive& primitive = *placed.primitive;
+  const Geometry& g = *primitive.geometry;
+  const Transform& T = placed.to_world;
+  for (size_t prim = 0; prim < g.primitive_count(); ++prim) {
+    const Light* light = primitive.area_lights.empty() ? nullptr : primitive.area_lights[prim];
+    int n = flat_bilinear_quad(g, int(prim), T, scale) ? 1 : divisions;
+    auto at = [&](int i, int j) { return T.point(g.sample(int(prim), {float(i) / n, float(j) / n}).p); };
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < n; ++j) {
+        Point2 lo(float(i) / n, float(j) / n), hi(float(i + 1) / n, float(j + 1) / n);
+        std::array<Point3, 4> cell{at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j + 1)};
+        std::vector<SurfaceInteraction> points = cell_points(g, int(prim), T, lo, hi);
+        SurfaceResponse r = reader.average(primitive, points, light);
+        // Drop repeated corners (a pole), then orient by the surface's normal.
+        std::array<Point3, 4> v;
+        int count = 0;
+        float eps = 1e-6f * scale;
+        for (int k = 0; k < 4; ++k)
+          if (count == 0 || distance(cell[k], v[count - 1]) > eps) v[count++] = cell[k];
+        if (count == 4 && distance(v[3], v[0]) <= eps) count = 3;
+        if (count < 3) {
+          ++stats_.zero_area;
+          continue;
+        }
+        if (dot(polygon_normal(v, count), points.front().n) < 0) std::swap(v[1], v[count - 1]);
+        if (count == 4 && !is_planar_convex(v, scale)) {
+          ++stats_.non_planar;
+          add_polygon({v[0], v[1], v[2], v[2]}, 3, r, primitive.one_sided);
+          add_polygon({v[0], v[2], v[3], v[3]}, 3, r, primitive.one_sided);
+          continue;
+        }
+        add_polygon(v, count, r, primitive.one_sided);
+      }
+  }
 }
 
 PatchScene::PatchScene(std::vector<Patch> patches, std::vector<bool> one_sided) {
   one_sided.resize(patches.size(), false);
   for (size_t i = 0; i < patches.size(); ++i) {
     const Patch& p = patches[i];
-    add_polygon(p.corners, p.corner_count, p.reflectance, p.reflectance, p.emission, RGB(0),
-                one_sided[i]);
+    add_polygon(p.corners, p.corner_count,
+                SurfaceResponse{p.reflectance, p.reflectance, p.emission, RGB(0)}, one_sided[i]);
   }
   build_geometry();
 }
 
 PatchScene::~PatchScene() = default;
 
-void PatchScene::add_polygon(const std::array<Point3, 4>& corners, int count, const RGB& rho_front,
-                             const RGB& rho_back, const RGB& e_front, const RGB& e_back,
-                             bool one_sided) {
+void PatchScene::add_polygon(const std::array<Point3, 4>& corners, int count,
+                             const SurfaceResponse& response, bool one_sided) {
   float area = polygon_area(corners, count);
   if (!(area > 0)) {
     ++stats_.zero_area;
@@ -343,8 +348,8 @@ void PatchScene::add_polygon(const std::array<Point3, 4>& corners, int count, co
   front.corner_count = count;
   front.normal = polygon_normal(corners, count);
   front.area = area;
-  front.reflectance = rho_front;
-  front.emission = e_front;
+  front.reflectance = response.rho_front;
+  front.emission = response.e_front;
   int index = int(patches_.size());
   patches_.push_back(front);
   one_sided_.push_back(one_sided);
@@ -354,8 +359,8 @@ void PatchScene::add_polygon(const std::array<Point3, 4>& corners, int count, co
   // The same polygon wound the other way round.
   for (int i = 0; i < count; ++i) back.corners[i] = corners[count - 1 - i];
   back.normal = -front.normal;
-  back.reflectance = rho_back;
-  back.emission = e_back;
+  back.reflectance = response.rho_back;
+  back.emission = response.e_back;
   back.twin = index;
   patches_[index].twin = index + 1;
   patches_.push_back(back);

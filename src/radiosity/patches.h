@@ -18,6 +18,8 @@ namespace entropic {
 
 struct Scene;
 class Material;
+struct SurfaceResponse;
+class ResponseReader;
 
 struct Patch {
   // Counter-clockwise seen from the front (the side `normal` points to); corners[3] is unused
@@ -83,8 +85,11 @@ class PatchScene {
   bool occluded(const Ray& ray) const { return geometry_->occluded(ray); }
 
  private:
-  void add_polygon(const std::array<Point3, 4>& corners, int count, const RGB& rho_front,
-                   const RGB& rho_back, const RGB& e_front, const RGB& e_back, bool one_sided);
+  void add_mesh(const PlacedPrimitive& placed, ResponseReader& reader, float scale);
+  void add_analytic(const PlacedPrimitive& placed, ResponseReader& reader, float scale,
+                    int divisions);
+  void add_polygon(const std::array<Point3, 4>& corners, int count,
+                   const SurfaceResponse& response, bool one_sided);
   void build_geometry();
 
   std::vector<Patch> patches_;
