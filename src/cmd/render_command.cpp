@@ -166,7 +166,7 @@ CLI::App* add_render_command(CLI::App& app, std::function<int()>& run) {
                 "also write the film's sampling-density and criterion maps (\"bool writemaps\")");
   cmd->add_option("--integrator", args->integrator,
                   "another Integrator plugin; keeps the parameters it declares with the same type");
-  cmd->add_option("--solver", args->solver, "radiosity: solver (stochastic)");
+  cmd->add_option("--solver", args->solver, "radiosity: solver (stochastic, galerkin)");
   cmd->add_option("--oracle", args->oracle,
                   "radiosity: refinement oracle (entropic --list-plugins lists them)");
   cmd->add_option("--lines", args->lines, "radiosity: the oracle's random lines per link");

@@ -87,6 +87,12 @@ ElementTree::ElementTree(const std::vector<Patch>& patches)
   leaves_ = patches.size();
 }
 
+bool ElementTree::splittable(int e, double min_area) const {
+  const Element& element = elements_[e];
+  if (!element.is_leaf()) return true;
+  return element.level < kMaxElementLevel && element.area * 0.25 >= min_area;
+}
+
 int ElementTree::subdivide(int index) {
   if (!elements_[index].is_leaf()) throw std::logic_error("subdividing an inner element");
   if (elements_[index].level >= kMaxElementLevel)

@@ -57,6 +57,9 @@ class ElementTree {
   int patch_count() const { return patch_count_; }
   const std::vector<Patch>& patches() const { return *patches_; }
 
+  // Whether `e` has children or may get them: a leaf splits if it is above the deepest level
+  // and its children would not be smaller than `min_area`.
+  bool splittable(int e, double min_area) const;
   // Splits leaf `e` into four children that inherit its radiosity (no unshot radiosity);
   // returns the first child's index.
   int subdivide(int e);

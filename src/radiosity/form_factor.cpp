@@ -1,5 +1,7 @@
 #include "radiosity/form_factor.h"
 
+#include <array>
+
 namespace entropic {
 
 FormFactorSampler::FormFactorSampler(const PatchScene& scene, uint64_t seed)
@@ -9,27 +11,86 @@ FormFactorSampler::FormFactorSampler(const PatchScene& scene, uint64_t seed)
   min_distance2_ = sqr(1e-3f * diagonal);
 }
 
-float FormFactorSampler::kernel(const Point3& x, const Normal3& nx, const Point3& y,
-                                const Normal3& ny, FormFactorSamples* out) const {
-  Vec3 d = y - x;
+float FormFactorSampler::kernel(const SurfacePoint& x, const SurfacePoint& y,
+                                FormFactorSamples* out) const {
+  Vec3 d = y.p - x.p;
   float r2 = length_squared(d);
-  float cos_x = dot(nx, d), cos_y = -dot(ny, d);  // both times r
+  // Both times r.
+  float cos_x = x.isotropic ? 0.25f * std::sqrt(r2) : dot(x.n, d);
+  float cos_y = y.isotropic ? 0.25f * std::sqrt(r2) : -dot(y.n, d);
   if (!(cos_x > 0 && cos_y > 0)) return 0;
   if (r2 < min_distance2_) {
     ++out->singular;
     r2 = min_distance2_;
   }
   ++out->rays;
-  if (scene_.occluded(x, nx, y, ny)) return 0;
+  if (scene_.occluded(x.p, x.n, y.p, y.n)) return 0;
   float len2 = length_squared(d);
   return cos_x * cos_y / (len2 * kPi * r2);
+}
+
+SurfacePoint ElementPoints::sample(PCG32& rng) const {
+  float u = rng.uniform();
+  return {element_.sample({u, rng.uniform()}), normal_, &element_};
+}
+
+float FormFactorSampler::point_to_element(const SurfacePoint& x, const Element& e,
+                                          const Normal3& n_e) {
+  if (!(dot(n_e, x.p - e.corners[0]) > 0)) return 0;
+  // The corners relative to x, clipped to x's front half-space (Sutherland-Hodgman).
+  std::array<Vec3, 5> a;
+  int m = 0;
+  for (int i = 0; i < e.corner_count; ++i) {
+    Vec3 cur = e.corners[i] - x.p, next = e.corners[(i + 1) % e.corner_count] - x.p;
+    float dc = dot(x.n, cur), dn = dot(x.n, next);
+    if (dc > 0) a[m++] = cur;
+    if ((dc > 0) != (dn > 0)) a[m++] = cur + (next - cur) * (dc / (dc - dn));
+  }
+  if (m < 3) return 0;
+  // Each edge subtends gamma_i and contributes gamma_i cos(n_x, edge plane normal).
+  double sum = 0;
+  for (int i = 0; i < m; ++i) {
+    const Vec3 &u = a[i], &v = a[(i + 1) % m];
+    Vec3 c = cross(u, v);
+    float lc = length(c);
+    if (!(lc > 0)) continue;
+    // The angle by atan2, accurate also for the small angles of distant elements.
+    sum += std::atan2(double(lc), double(dot(u, v))) * dot(x.n, c) / lc;
+  }
+  return float(std::abs(sum) / (2 * kPi));
+}
+
+double FormFactorSampler::transfer(const PointSource& receiver, const PointSource& source,
+                                   int lines, FormFactorSamples* out) const {
+  constexpr uint64_t kTransferStream = 0x7f4a7c15f39cc060ULL;
+  PCG32 rng(hash_values({receiver.key(), source.key(), kTransferStream}), seed_);
+  const std::vector<Patch>& patches = scene_.patches();
+  double sum = 0;
+  for (int k = 0; k < lines; ++k) {
+    SurfacePoint x = receiver.sample(rng);
+    SurfacePoint y = source.sample(rng);
+    const Normal3& n_e = patches[y.element->patch].normal;
+    float f = point_to_element(x, *y.element, n_e);
+    if (f <= 0) continue;
+    // A y behind x's tangent plane (its element straddles it) says nothing of visibility.
+    if (dot(x.n, y.p - x.p) > 0) {
+      ++out->rays;
+      if (scene_.occluded(x.p, x.n, y.p, n_e)) continue;
+    }
+    sum += f / y.share;
+  }
+  return sum / lines;
 }
 
 void FormFactorSampler::sample(const Element& receiver, const Element& source, int lines,
                                int points, FormFactorSamples* out) const {
   const std::vector<Patch>& patches = scene_.patches();
-  const Normal3& nx = patches[receiver.patch].normal;
-  const Normal3& ny = patches[source.patch].normal;
+  sample(ElementPoints(receiver, patches[receiver.patch].normal),
+         ElementPoints(source, patches[source.patch].normal), lines, points, out);
+}
+
+void FormFactorSampler::sample(const PointSource& receiver, const PointSource& source, int lines,
+                               int points, FormFactorSamples* out) const {
   // The same pair always draws the same points, whichever thread asks and whenever.
   PCG32 rng(hash_values({receiver.key(), source.key()}), seed_);
   out->F.clear();
@@ -37,15 +98,15 @@ void FormFactorSampler::sample(const Element& receiver, const Element& source, i
   int receiver_points = points > 0 ? points : lines;
   int per_point = points > 0 ? lines : 1;
   for (int m = 0; m < receiver_points; ++m) {
-    Point3 x = receiver.sample({rng.uniform(), rng.uniform()});
+    SurfacePoint x = receiver.sample(rng);
     double sum = 0;
     for (int k = 0; k < per_point; ++k) {
-      Point3 y = source.sample({rng.uniform(), rng.uniform()});
-      float f = kernel(x, nx, y, ny, out);
+      SurfacePoint y = source.sample(rng);
+      float f = kernel(x, y, out);
       out->F.push_back(f);
       sum += f;
     }
-    if (points > 0) out->point_factors.push_back(float(source.area * sum / per_point));
+    if (points > 0) out->point_factors.push_back(float(source.area() * sum / per_point));
   }
 }
 

@@ -90,6 +90,47 @@ TEST(FormFactor, OccluderHidesHalfTheCoupling) {
   EXPECT_NEAR(fb.mean, 0.5 * fa.mean, 4 * std::hypot(fb.std_error, 0.5 * fa.std_error));
 }
 
+// Lambert's formula under the centre of a unit square at distance 1: four times the closed
+// form of a point below the corner of a parallel 1/2 x 1/2 rectangle, 0.239456.
+TEST(FormFactor, PointToElementUnderASquare) {
+  std::vector<Patch> p{quad({-0.5f, -0.5f, 1}, {-0.5f, 0.5f, 1}, {0.5f, 0.5f, 1}, {0.5f, -0.5f, 1})};
+  PatchScene scene(p, {true});
+  ElementTree tree(scene.patches());
+  const Normal3& n = scene.patches()[0].normal;
+  SurfacePoint below{{0, 0, 0}, {0, 0, 1}}, above{{0, 0, 2}, {0, 0, -1}};
+  EXPECT_NEAR(FormFactorSampler::point_to_element(below, tree[0], n), 0.2394565, 1e-5);
+  // The square faces down: a point above sees its back.
+  EXPECT_EQ(FormFactorSampler::point_to_element(above, tree[0], n), 0.0f);
+}
+
+// An element that straddles the point's tangent plane counts with its front part only.
+TEST(FormFactor, PointToElementClipsAtTheTangentPlane) {
+  std::vector<Patch> p{quad({1, -0.5f, -1}, {1, -0.5f, 1}, {1, 0.5f, 1}, {1, 0.5f, -1}),
+                       quad({1, -0.5f, 0}, {1, -0.5f, 1}, {1, 0.5f, 1}, {1, 0.5f, 0})};
+  PatchScene scene(p, {true, true});
+  ElementTree tree(scene.patches());
+  SurfacePoint x{{0, 0, 0}, {0, 0, 1}};
+  float whole = FormFactorSampler::point_to_element(x, tree[0], scene.patches()[0].normal);
+  float upper = FormFactorSampler::point_to_element(x, tree[1], scene.patches()[1].normal);
+  EXPECT_GT(upper, 0.05f);
+  EXPECT_NEAR(whole, upper, 1e-6);
+}
+
+// The links' estimate against the closed forms above. Its terms lie in [0, 1/2], so their
+// deviation is at most 1/4 and four standard errors of 100000 lines are below 3.2e-3.
+TEST(FormFactor, TransferMatchesClosedForms) {
+  std::vector<Patch> p{quad({0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}),
+                       quad({0, 0, 1}, {0, 1, 1}, {1, 1, 1}, {1, 0, 1}),
+                       quad({0, 0, 0}, {0, 1, 0}, {0, 1, 1}, {0, 0, 1})};
+  PatchScene scene(p, {true, true, true});
+  ElementTree tree(scene.patches());
+  FormFactorSampler sampler(scene, 2);
+  FormFactorSamples s;
+  auto points = [&](int i) { return ElementPoints(tree[i], scene.patches()[i].normal); };
+  EXPECT_NEAR(sampler.transfer(points(0), points(1), 100000, &s), 0.199825, 3.2e-3);
+  EXPECT_NEAR(sampler.transfer(points(0), points(2), 100000, &s), 0.200044, 3.2e-3);
+}
+
 // "tp": rho_i A_i F_ij B_j's kernel A_i A_j mean(F_k), computed by hand.
 TEST(Oracle, TransportedPowerKernel) {
   auto tp = oracle_registry().create("tp", ParamDict(), OracleContext{}, FileLoc{});

@@ -116,7 +116,8 @@ class RadiosityIntegrator final : public RayIntegrator {
     solve.min_area = settings_.min_area.value_or(1e-6 * patches_->total_area());
     solve.quiet = quiet_;
     t0 = std::chrono::steady_clock::now();
-    solver_stats_ = solve_stochastic(*patches_, *tree_, *settings_.oracle, solve);
+    auto solve_with = settings_.solver == "galerkin" ? solve_galerkin : solve_stochastic;
+    solver_stats_ = solve_with(*patches_, *tree_, *settings_.oracle, solve);
     solve_seconds_ = seconds_since(t0);
     vertices_ = std::make_unique<VertexRadiosity>(*tree_);
   }
@@ -196,6 +197,10 @@ class RadiosityIntegrator final : public RayIntegrator {
                     patch_seconds_, s.shoot_seconds, s.refine_seconds, s.push_pull_seconds,
                     output_seconds),
         fmt::format("peak memory      {:.0f} MiB", peak_memory_mb())};
+    if (settings_.solver == "galerkin")
+      stats.method_details.push_back(fmt::format(
+          "galerkin         {} links after {} refinement rounds; {:.3f} s gathering", s.links,
+          s.rounds, s.gather_seconds));
   }
 
   RadiositySettings settings_;
@@ -211,9 +216,9 @@ std::shared_ptr<Integrator> create(const ParamDict& params, const IntegratorCont
   RadiositySettings s;
   s.loc = params.loc();
   s.solver = params.get_string("solver", "stochastic");
-  if (s.solver != "stochastic")
-    throw_error(params.find("solver")->loc, "unknown radiosity solver '{}'; valid: stochastic",
-                s.solver);
+  if (s.solver != "stochastic" && s.solver != "galerkin")
+    throw_error(params.find("solver")->loc,
+                "unknown radiosity solver '{}'; valid: stochastic, galerkin", s.solver);
   long long rays = params.get_int("rays", 1000000);
   if (rays < 1) throw_error(params.find("rays")->loc, "'rays' must be at least 1");
   s.solve.rays = uint64_t(rays);
@@ -263,14 +268,17 @@ const Registrar kRegistrar(
                "Hierarchical radiosity (diffuse global illumination on an adaptive mesh); "
                "parameters it does not declare go to the oracle (e.g. \"integer lines\")",
                {{"solver", "string", "stochastic",
-                 "stochastic: hierarchical Monte Carlo radiosity (stochastic Jacobi)"},
+                 "stochastic: hierarchical Monte Carlo radiosity (stochastic Jacobi); galerkin: "
+                 "deterministic hierarchical radiosity with links and clusters (Jacobi, BF "
+                 "refinement)"},
                 {"oracle", "string", "tp", "refinement oracle (entropic --list-plugins)"},
                 {"rays", "integer", "1000000", "power-distribution rays in all (stochastic)"},
                 {"epsilon", "float", "", "oracle threshold: refine while rho_i tau_ij B_j >= it"},
                 {"targetelements", "integer", "10000",
                  "instead of epsilon: end with this many leaf elements (the threshold is found)"},
                 {"minarea", "float", "", "no element smaller; default 1e-6 of the total area"},
-                {"maxiterations", "integer", "30", "iterations at most"},
+                {"maxiterations", "integer", "30",
+                 "iterations at most (galerkin: per refinement round)"},
                 {"seed", "integer", "0", "random seed of the solution"},
                 {"divisions", "integer", "8",
                  "spheres, disks, cylinders and curved patches become divisions^2 patches"},

@@ -22,7 +22,6 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <queue>
 
@@ -35,11 +34,6 @@
 namespace entropic {
 
 namespace {
-
-using Clock = std::chrono::steady_clock;
-double since(Clock::time_point t0) {
-  return std::chrono::duration<double>(Clock::now() - t0).count();
-}
 
 constexpr float kNoValue = -kInfinity;
 
@@ -89,11 +83,6 @@ class StochasticSolver {
   // Fills the value of every hit in `c` at its node's level and returns the node's priority
   // (kNoValue if the node cannot be split).
   float evaluate(Candidate& c, const std::vector<Source>& sources, SolverStats& local);
-  bool splittable(int node) const {
-    const Element& e = tree_[node];
-    if (!e.is_leaf()) return true;
-    return e.level < kMaxElementLevel && e.area * 0.25 >= settings_.min_area;
-  }
   void refine(const std::vector<Source>& sources, size_t leaf_target, double* epsilon);
   void deposit(double epsilon);
 
@@ -166,7 +155,7 @@ float StochasticSolver::evaluate(Candidate& c, const std::vector<Source>& source
                                  SolverStats& local) {
   const Element& node = tree_[c.node];
   int level = node.level;
-  if (!splittable(c.node)) {
+  if (!tree_.splittable(c.node, settings_.min_area)) {
     for (uint32_t h : c.hits) hits_[h].value[level] = kNoValue;
     if (!c.hits.empty()) ++local.at_min_area;
     return kNoValue;
@@ -315,11 +304,11 @@ SolverStats StochasticSolver::run() {
     rays = std::min(rays, remaining);
     if (remaining - rays < min_batch) rays = remaining;
 
-    auto t0 = Clock::now();
+    auto t0 = SolverClock::now();
     shoot(sources, rays, iteration);
-    stats_.shoot_seconds += since(t0);
+    stats_.shoot_seconds += seconds_since(t0);
 
-    t0 = Clock::now();
+    t0 = SolverClock::now();
     size_t target = 0;
     if (!settings_.epsilon) {
       // This iteration's share of the leaf budget, as its share of all the power shot.
@@ -330,11 +319,11 @@ SolverStats StochasticSolver::run() {
     }
     refine(sources, target, &epsilon);
     deposit(epsilon);
-    stats_.refine_seconds += since(t0);
+    stats_.refine_seconds += seconds_since(t0);
 
-    t0 = Clock::now();
+    t0 = SolverClock::now();
     tree_.push_pull();
-    stats_.push_pull_seconds += since(t0);
+    stats_.push_pull_seconds += seconds_since(t0);
 
     double unshot = 0;
     for (int e = 0; e < int(tree_.size()); ++e)
