@@ -59,15 +59,17 @@ void ClusterTree::build(int c, int first, int count, const std::vector<Point3>& 
   build(left + 1, first + half, count - half, centres);
 }
 
-SurfacePoint ClusterTree::sample(int c, PCG32& rng) const {
+SurfacePoint ClusterTree::at(int c, Point2 u) const {
   const Cluster& cluster = clusters_[c];
   auto begin = cumulative_area_.begin() + cluster.first_patch;
   double lo = begin[0], hi = begin[cluster.patch_count];
-  double x = lo + double(rng.uniform()) * (hi - lo);
+  double x = lo + double(u.x) * (hi - lo);
   // The patch whose share of the cumulative area holds x.
   int k = int(std::upper_bound(begin + 1, begin + cluster.patch_count, x) - (begin + 1));
   int patch = patch_order_[cluster.first_patch + k];
-  SurfacePoint point = ElementPoints(tree_[patch], tree_.patches()[patch].normal).sample(rng);
+  float s = float((x - begin[k]) / (begin[k + 1] - begin[k]));
+  SurfacePoint point = ElementPoints(tree_[patch], tree_.patches()[patch].normal)
+                           .at({std::clamp(s, 0.0f, kOneMinusEpsilon), u.y});
   point.share = float(tree_[patch].area / cluster.area);
   return point;
 }

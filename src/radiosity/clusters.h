@@ -62,9 +62,9 @@ class ClusterTree {
   }
   // Distinct from every element key (those have the top bit clear).
   static uint64_t key(int c) { return (uint64_t(1) << 63) | uint64_t(c); }
-  // A point uniformly distributed over cluster c's patches, on the root of the patch it falls
-  // on.
-  SurfacePoint sample(int c, PCG32& rng) const;
+  // The point of cluster c's patches for u uniform in [0,1)^2 (as PointSource::at), on the
+  // root of the patch it falls on: u.x picks the patch by area and, rescaled, the place on it.
+  SurfacePoint at(int c, Point2 u) const;
 
   // Spreads each cluster's received power, with its ancestors', over its patches as
   // irradiance and adds it to the patch roots' received power; clears the clusters'.

@@ -54,7 +54,8 @@ TEST(ClusterTree, SamplesAreUniformOverThePatches) {
   const int n = 200000;
   std::vector<int> hits(tiles.size(), 0);
   for (int k = 0; k < n; ++k) {
-    SurfacePoint point = clusters.sample(0, rng);
+    float u = rng.uniform();
+    SurfacePoint point = clusters.at(0, {u, rng.uniform()});
     int patch = point.element->patch;
     ++hits[patch];
     ASSERT_NEAR(point.share, tiles[patch].area / clusters[0].area, 1e-6);

@@ -160,16 +160,17 @@ int ElementTree::leaf_at(int patch, float* a, float* b) const {
   return e;
 }
 
-void ElementTree::push_pull() {
-  for (int root = 0; root < patch_count_; ++root) push_pull(root, RGB(0));
+void ElementTree::push_pull(std::span<const float> gain) {
+  for (int root = 0; root < patch_count_; ++root) push_pull(root, RGB(0), gain);
 }
 
-void ElementTree::push_pull(int e, const RGB& pushed) {
+void ElementTree::push_pull(int e, const RGB& pushed, std::span<const float> gain) {
   Element& element = elements_[e];
   const RGB& rho = (*patches_)[element.patch].reflectance;
   RGB below = pushed + rho * element.received / element.area;
   element.received = RGB(0);
   if (element.is_leaf()) {
+    if (!gain.empty()) below *= gain[e];
     element.unshot = below;
     element.radiosity += below;
     return;
@@ -178,7 +179,7 @@ void ElementTree::push_pull(int e, const RGB& pushed) {
   RGB radiosity(0), unshot(0);
   for (int k = 0; k < 4; ++k) {
     int c = elements_[e].first_child + k;
-    push_pull(c, below);
+    push_pull(c, below, gain);
     radiosity += elements_[c].radiosity * elements_[c].area;
     unshot += elements_[c].unshot * elements_[c].area;
   }

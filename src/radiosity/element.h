@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "core/math.h"
@@ -71,12 +72,12 @@ class ElementTree {
 
   // After an iteration: each element's received power, reflected (rho) and spread over its
   // area, is pushed down to the leaves as their new unshot radiosity and added to their
-  // radiosity; inner elements then take the area-weighted mean of their children (pull).
-  // Clears the received power.
-  void push_pull();
+  // radiosity, times gain[leaf] if `gain` is given (one per element); inner elements then
+  // take the area-weighted mean of their children (pull). Clears the received power.
+  void push_pull(std::span<const float> gain = {});
 
  private:
-  void push_pull(int e, const RGB& pushed);
+  void push_pull(int e, const RGB& pushed, std::span<const float> gain);
 
   const std::vector<Patch>* patches_;
   std::vector<Element> elements_;

@@ -1,6 +1,7 @@
 #include "radiosity/form_factor.h"
 
 #include <array>
+#include <numeric>
 
 namespace entropic {
 
@@ -11,34 +12,50 @@ FormFactorSampler::FormFactorSampler(const PatchScene& scene, uint64_t seed)
   min_distance2_ = sqr(1e-3f * diagonal);
 }
 
-float FormFactorSampler::kernel(const SurfacePoint& x, const SurfacePoint& y,
-                                FormFactorSamples* out) const {
+bool FormFactorSamples::assume_partly_visible() {
+  bool blocked = true, facing = false;
+  for (size_t k = 0; k < F.size(); ++k) {
+    blocked &= F[k] == 0;
+    facing |= unoccluded[k] > 0;
+  }
+  if (!(blocked && facing)) return false;
+  float visible = 1.0f / float(F.size() + 2);
+  for (size_t k = 0; k < F.size(); ++k) F[k] = unoccluded[k] * visible;
+  for (size_t m = 0; m < point_factors.size(); ++m) {
+    double sum = 0;
+    for (int k = 0; k < lines_per_point; ++k) sum += F[m * lines_per_point + k];
+    point_factors[m] = float(source_area * sum / lines_per_point);
+  }
+  return true;
+}
+
+float FormFactorSampler::unoccluded_kernel(const SurfacePoint& x, const SurfacePoint& y,
+                                           FormFactorSamples* out) const {
   Vec3 d = y.p - x.p;
   float r2 = length_squared(d);
   // Both times r.
-  float cos_x = x.isotropic ? 0.25f * std::sqrt(r2) : dot(x.n, d);
-  float cos_y = y.isotropic ? 0.25f * std::sqrt(r2) : -dot(y.n, d);
+  float cos_x = x.in_cluster ? std::abs(dot(x.n, d)) : dot(x.n, d);
+  float cos_y = y.in_cluster ? std::abs(dot(y.n, d)) : -dot(y.n, d);
   if (!(cos_x > 0 && cos_y > 0)) return 0;
   if (r2 < min_distance2_) {
     ++out->singular;
     r2 = min_distance2_;
   }
-  ++out->rays;
-  if (scene_.occluded(x.p, x.n, y.p, y.n)) return 0;
   float len2 = length_squared(d);
   return cos_x * cos_y / (len2 * kPi * r2);
 }
 
-SurfacePoint ElementPoints::sample(PCG32& rng) const {
-  float u = rng.uniform();
-  return {element_.sample({u, rng.uniform()}), normal_, &element_};
-}
+SurfacePoint ElementPoints::at(Point2 u) const { return {element_.sample(u), normal_, &element_}; }
 
 float FormFactorSampler::point_to_element(const SurfacePoint& x, const Element& e,
                                           const Normal3& n_e) {
-  if (!(dot(n_e, x.p - e.corners[0]) > 0)) return 0;
-  // The corners relative to x, clipped to x's front half-space (Sutherland-Hodgman).
-  std::array<Vec3, 5> a;
+  // Facing x by more than rounding: an element in x's own plane (a back twin, a coplanar
+  // neighbour) would otherwise give Lambert's degenerate 1 or 0 by the sign of an error.
+  float tolerance = 1e-4f * std::max(1.0f, max_component(abs(x.p)));
+  if (!(dot(n_e, x.p - e.corners[0]) > tolerance)) return 0;
+  // The corners relative to x, clipped to x's front half-space (Sutherland-Hodgman; at most
+  // two corners per edge, also where rounding makes a corner flicker across the plane).
+  std::array<Vec3, 8> a;
   int m = 0;
   for (int i = 0; i < e.corner_count; ++i) {
     Vec3 cur = e.corners[i] - x.p, next = e.corners[(i + 1) % e.corner_count] - x.p;
@@ -65,10 +82,16 @@ double FormFactorSampler::transfer(const PointSource& receiver, const PointSourc
   constexpr uint64_t kTransferStream = 0x7f4a7c15f39cc060ULL;
   PCG32 rng(hash_values({receiver.key(), source.key(), kTransferStream}), seed_);
   const std::vector<Patch>& patches = scene_.patches();
+  std::vector<int> rows(lines);
+  std::iota(rows.begin(), rows.end(), 0);
+  for (int k = lines - 1; k > 0; --k) std::swap(rows[k], rows[rng.next_u32() % uint32_t(k + 1)]);
   double sum = 0;
   for (int k = 0; k < lines; ++k) {
-    SurfacePoint x = receiver.sample(rng);
-    SurfacePoint y = source.sample(rng);
+    float u = (float(k) + rng.uniform()) / float(lines);
+    float v = (float(rows[k]) + rng.uniform()) / float(lines);
+    SurfacePoint x = receiver.at({std::min(u, kOneMinusEpsilon), std::min(v, kOneMinusEpsilon)});
+    float a = rng.uniform();
+    SurfacePoint y = source.at({a, rng.uniform()});
     const Normal3& n_e = patches[y.element->patch].normal;
     float f = point_to_element(x, *y.element, n_e);
     if (f <= 0) continue;
@@ -79,7 +102,9 @@ double FormFactorSampler::transfer(const PointSource& receiver, const PointSourc
     }
     sum += f / y.share;
   }
-  return sum / lines;
+  // A form factor is at most 1; f / share, for the patch of a cluster chosen by area, can
+  // exceed it by far when a small patch lies next to x.
+  return std::min(1.0, sum / lines);
 }
 
 void FormFactorSampler::sample(const Element& receiver, const Element& source, int lines,
@@ -95,14 +120,25 @@ void FormFactorSampler::sample(const PointSource& receiver, const PointSource& s
   PCG32 rng(hash_values({receiver.key(), source.key()}), seed_);
   out->F.clear();
   out->point_factors.clear();
+  out->unoccluded.clear();
   int receiver_points = points > 0 ? points : lines;
   int per_point = points > 0 ? lines : 1;
+  out->lines_per_point = per_point;
+  out->source_area = source.area();
   for (int m = 0; m < receiver_points; ++m) {
-    SurfacePoint x = receiver.sample(rng);
+    float a = rng.uniform();
+    SurfacePoint x = receiver.at({a, rng.uniform()});
     double sum = 0;
     for (int k = 0; k < per_point; ++k) {
-      SurfacePoint y = source.sample(rng);
-      float f = kernel(x, y, out);
+      float b = rng.uniform();
+      SurfacePoint y = source.at({b, rng.uniform()});
+      float unoccluded = unoccluded_kernel(x, y, out);
+      float f = 0;
+      if (unoccluded > 0) {
+        ++out->rays;
+        if (!scene_.occluded(x.p, x.n, y.p, y.n)) f = unoccluded;
+      }
+      out->unoccluded.push_back(unoccluded);
       out->F.push_back(f);
       sum += f;
     }

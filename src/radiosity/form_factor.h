@@ -20,8 +20,18 @@ struct FormFactorSamples {
   // Point-to-element factors F_{x_m -> j} at `points` receiver points, each the mean of its
   // own lines times A_j (for the received-radiosity oracle, eq. 2.69); empty otherwise.
   std::vector<float> point_factors;
+  // The same lines' kernels without visibility.
+  std::vector<float> unoccluded;
   uint64_t rays = 0;      // visibility rays traced
   uint64_t singular = 0;  // pairs closer than the distance bound (see below)
+  int lines_per_point = 1;  // with point_factors
+  double source_area = 0;
+
+  // If all N lines were blocked but some face each other, replaces F (and point_factors) by
+  // the unoccluded kernels times (0 + 1) / (N + 2), Laplace's rule of succession for the
+  // visible fraction after N blocked lines: a few lines cannot tell a pair seen through a
+  // gap from a hidden one. Returns whether it did.
+  bool assume_partly_visible();
 };
 
 // A point on a patch, as a PointSource draws it.
@@ -32,11 +42,9 @@ struct SurfacePoint {
   // element's share of the source's area.
   const Element* element = nullptr;
   float share = 1;
-  // The point stands for a cluster of patches seen as isotropic: its cosine in the kernel is
-  // the mean projected-area factor 1/4 (the mean of max(0, cos) over all directions, so that
-  // a cluster's projected area is a quarter of its one-sided area whichever way it is seen);
-  // n only offsets the visibility ray.
-  bool isotropic = false;
+  // The point stands for a cluster of patches: the kernel takes |cos| at it, as if its patch
+  // faced the other point (see galerkin.cpp).
+  bool in_cluster = false;
 };
 
 // Where form-factor points are drawn: uniformly over an area made of patches.
@@ -47,7 +55,9 @@ class PointSource {
   // points of a pair, so they do not depend on thread timing.
   virtual uint64_t key() const = 0;
   virtual float area() const = 0;
-  virtual SurfacePoint sample(PCG32& rng) const = 0;
+  // The point for u uniform in [0,1)^2: uniformly distributed over the area, and strata of
+  // u give strata of the area.
+  virtual SurfacePoint at(Point2 u) const = 0;
 };
 
 // The points of one element (two random numbers per point).
@@ -57,7 +67,7 @@ class ElementPoints final : public PointSource {
       : element_(element), normal_(normal) {}
   uint64_t key() const override { return element_.key(); }
   float area() const override { return element_.area; }
-  SurfacePoint sample(PCG32& rng) const override;
+  SurfacePoint at(Point2 u) const override;
 
  private:
   const Element& element_;
@@ -77,14 +87,16 @@ class FormFactorSampler {
   // The same between two elements.
   void sample(const Element& receiver, const Element& source, int lines, int points,
               FormFactorSamples* out) const;
-  // The kernel between two points on patches, visibility included.
-  float kernel(const SurfacePoint& x, const SurfacePoint& y, FormFactorSamples* out) const;
+  // The kernel between two points on patches without visibility (0 if they face away).
+  float unoccluded_kernel(const SurfacePoint& x, const SurfacePoint& y,
+                          FormFactorSamples* out) const;
 
   // F_ij to store in a link, by point-to-element factors: the mean over `lines` pairs of
-  // F_{x_k -> e_k} V(x_k, y_k) / share_k, with e_k the element y_k lies on. Unlike
-  // A_j mean(F_k), whose variance is infinite for elements that share an edge (F_k ~ 1/r^2
-  // there), each term is bounded, and without occluders only the receiver points vary. Its
-  // random stream differs from sample()'s for the same pair.
+  // F_{x_k -> e_k} V(x_k, y_k) / share_k (at most 1), with e_k the element y_k lies on and the
+  // receiver points x_k stratified (Latin hypercube). Unlike A_j mean(F_k), whose variance is
+  // infinite for elements that share an edge (F_k ~ 1/r^2 there), each term is bounded, and
+  // without occluders only the smooth F_{x -> e} varies, over strata. Its random stream
+  // differs from sample()'s for the same pair.
   double transfer(const PointSource& receiver, const PointSource& source, int lines,
                   FormFactorSamples* out) const;
   // The form factor from point x to the part of element e (of normal n_e) in front of x's

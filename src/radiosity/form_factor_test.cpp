@@ -93,7 +93,8 @@ TEST(FormFactor, OccluderHidesHalfTheCoupling) {
 // Lambert's formula under the centre of a unit square at distance 1: four times the closed
 // form of a point below the corner of a parallel 1/2 x 1/2 rectangle, 0.239456.
 TEST(FormFactor, PointToElementUnderASquare) {
-  std::vector<Patch> p{quad({-0.5f, -0.5f, 1}, {-0.5f, 0.5f, 1}, {0.5f, 0.5f, 1}, {0.5f, -0.5f, 1})};
+  std::vector<Patch> p{
+      quad({-0.5f, -0.5f, 1}, {-0.5f, 0.5f, 1}, {0.5f, 0.5f, 1}, {0.5f, -0.5f, 1})};
   PatchScene scene(p, {true});
   ElementTree tree(scene.patches());
   const Normal3& n = scene.patches()[0].normal;

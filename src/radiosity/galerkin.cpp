@@ -12,25 +12,32 @@
 // link to itself becomes the links among all its children (but no patch's to itself: a
 // planar patch does not see itself). A pair whose value is 0 (it transports nothing by the
 // oracle's measure) is never refined, even with epsilon = 0. A pair that is not refined
-// becomes the link p <- q, keeping tau_pq (to re-evaluate the rule with a new B) and
-//     F_pq = A_q mean(F_k)                                         (eq. 5.10)
-// over as many lines again, drawn independently of the oracle's: the oracle accepts the pairs
-// whose lines happened to estimate low, so F from the same lines would be biased low (a
-// closed box lost a third of its power with one line). Links with F_pq = 0 and tau_pq = 0
-// are not kept.
+// becomes the link p <- q, keeping tau_pq (to re-evaluate the rule with a new B) and F_pq
+// estimated on as many lines again, of their own, by point-to-element factors
+// (FormFactorSampler::transfer): the mean of F_{x_k -> e_k} V(x_k, y_k) over receiver points
+// x_k, with y_k on element e_k of the source. Not A_q mean(F_k) from the oracle's lines: the
+// oracle accepts the pairs whose lines happened to estimate low, so that F would be biased low
+// (a closed box lost a third of its power with one line), and its variance is infinite for
+// elements that share an edge (F_k ~ 1/r^2 there), which made Jacobi diverge in a closed box
+// even at 64 lines. Links with F_pq = 0 and tau_pq = 0 are not kept.
 //
 // Clusters (clusters.h): a cluster node's points are uniform over the areas of its patches.
-// The links' F_pq keep the cosine of the patch each point falls on ("oriented"), so that
-// A_q mean(F_k) estimates the form factor between the unions of patches without bias: the
-// form factors of a closed scene's clusters still sum to 1, and no light reaches the back of
-// a patch; what is approximate is that a cluster has one radiosity and spreads what it
-// receives over its patches as one irradiance. The oracle instead sees cluster points as
-// isotropic: their cosine is the mean projected-area factor 1/4 (SurfacePoint::isotropic),
-// since two groups of patches are seldom refused for facing away from each other, and most
-// point pairs of a cluster face away (a third of the office's root pairs face each other).
-// Its OracleInput has the cluster's area (its patches' sum) and rho_p the area-weighted mean
-// reflectance; a pair with a cluster side takes at least kClusterLines lines, because a pair
-// whose lines are all blocked is never refined again.
+// The links' F_pq see each point on the patch it falls on, with that patch's orientation, so
+// they estimate the form factor between the unions of patches without bias: the form factors
+// of a closed scene's clusters still sum to 1, and no light reaches the back of a patch. What
+// is approximate is that a cluster has one radiosity (the area-weighted mean of its patches')
+// and spreads what it receives over its patches as one irradiance (the isotropic
+// approximation), so a link with a cluster side must be refined while the power it carries
+// matters, even where the cluster's patches mostly face away. The oracle therefore sees the
+// cosine at a cluster point as |cos| (SurfacePoint::in_cluster), as if its patch faced the
+// other point: a bound on the oriented kernel, exact where the patches face each other. With
+// the oriented kernel, three quarters of the office's root pairs are 0 and a pair whose
+// lines are all 0 is never refined again; with the isotropic mean projected-area factor 1/4
+// instead, a cluster of patches facing the source (a wall) is underestimated up to 4 times
+// per side, and the office lost 9% of its power to such links spread over back faces. Its
+// OracleInput has the cluster's area (its patches' sum) and rho_p is the area-weighted mean
+// reflectance; a pair with a cluster side takes at least kClusterLines lines, since only
+// occlusion can still make all of them 0.
 //
 // Iteration (Jacobi, radiosity norm): gather (links.h) then push-pull (Hierarchy::push_pull)
 // until the total power changes by less than `tolerance` (relatively) or max_iterations; then
@@ -39,12 +46,13 @@
 // kMaxRounds rounds, ending early when a round refines nothing.
 //
 // targetelements: refinement is best-first, a priority queue of candidate pairs by
-// rho tau B, split in decreasing value until the leaf budget is used (as stochastic.cpp
-// does); the value of the last split is the epsilon found. Two rounds: the first refines with
-// B = E and gets the share (1 - mean rho) of the new leaves, the share of the final power that
-// E accounts for; the second refines with the converged B to the full count. Splits that add
-// no leaves (clusters, elements already subdivided) go on while their value is above that of
-// the first split the budget cannot pay for.
+// rho tau B, split in decreasing value while the leaf budget has room (as stochastic.cpp
+// does). An element the budget cannot split counts as at minarea (the other node of its pair
+// is split if it can be), and the round ends at the first pair that then cannot be refined at
+// all: its value is the epsilon found. Two rounds: the first refines with B = E and gets the
+// share (1 - mean rho) of the new leaves, the share of the final power that E accounts for;
+// the second refines with the converged B to the full count. A target below the number of
+// patches subdivides nothing, and links stop at the first pair of patches.
 //
 // Determinism: the lines of a pair are seeded by the nodes' keys (element place, cluster
 // index); candidates are evaluated in parallel, in batches, as pure functions of the pair;
@@ -57,6 +65,7 @@
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <optional>
 #include <queue>
 
 #include "core/progress.h"
@@ -72,6 +81,7 @@ namespace {
 
 constexpr int kMaxRounds = 4;
 constexpr int kClusterLines = 16;
+constexpr int kLinkLines = 4;
 constexpr size_t kBatch = 256;  // candidates split between two parallel evaluations
 constexpr float kUnknown = -1;  // a candidate's F_pq before it becomes a link
 
@@ -110,10 +120,12 @@ class GalerkinSolver {
     return l.receiver == l.source || hierarchy_.splittable(l.receiver) ||
            hierarchy_.splittable(l.source);
   }
-  // The node refining the pair splits (of two distinct ones; can_split holds).
-  NodeRef split_side(const Link& l) const;
-  // Appends the candidate pairs that replace refined pair `l` (subdividing a leaf if needed).
-  void split(const Link& l, std::vector<Candidate>* fresh);
+  // The node refining the pair splits: the larger of those that can be split, counting leaf
+  // elements only if `new_leaves` (the leaf budget has room); none if neither can.
+  std::optional<NodeRef> split_side(const Link& l, bool new_leaves) const;
+  // Appends the candidate pairs that replace pair `l` refined at `side` (subdividing a leaf
+  // if needed).
+  void split(const Link& l, NodeRef side, std::vector<Candidate>* fresh);
   // The lines of a pair: the oracle's, and at least kClusterLines with a cluster side.
   int lines(const Link& l) const {
     bool cluster = l.receiver.is_cluster() || l.source.is_cluster();
@@ -128,8 +140,8 @@ class GalerkinSolver {
   // F_pq = 0 and tau_pq = 0.
   void estimate_form_factors(std::vector<Link>& links);
   // One round of refinement of links_ (and of `fresh`, not yet evaluated); with a leaf target
-  // (0 with an epsilon) sets *epsilon to the value of the last split. Returns whether it
-  // split anything.
+  // (0 with an epsilon) sets *epsilon to the threshold it reached. Returns whether it split
+  // anything.
   bool refine(std::vector<Candidate> fresh, size_t leaf_target, double* epsilon);
   void iterate();
 
@@ -141,17 +153,24 @@ class GalerkinSolver {
   ClusterTree clusters_;
   Hierarchy hierarchy_;
   std::vector<Link> links_;  // sorted (sort_links)
+  std::vector<float> gains_;  // contraction_gains of links_
   SolverStats stats_;
 };
 
-NodeRef GalerkinSolver::split_side(const Link& l) const {
-  bool receiver = hierarchy_.splittable(l.receiver), source = hierarchy_.splittable(l.source);
+std::optional<NodeRef> GalerkinSolver::split_side(const Link& l, bool new_leaves) const {
+  if (l.receiver == l.source) return l.receiver;  // a cluster's link to itself
+  auto can = [&](NodeRef n) {
+    return hierarchy_.splittable(n) && (new_leaves || !hierarchy_.adds_leaves(n));
+  };
+  bool receiver = can(l.receiver), source = can(l.source);
   if (receiver && source)
     return hierarchy_.area(l.receiver) >= hierarchy_.area(l.source) ? l.receiver : l.source;
-  return receiver ? l.receiver : l.source;
+  if (receiver) return l.receiver;
+  if (source) return l.source;
+  return std::nullopt;
 }
 
-void GalerkinSolver::split(const Link& l, std::vector<Candidate>* fresh) {
+void GalerkinSolver::split(const Link& l, NodeRef side, std::vector<Candidate>* fresh) {
   std::vector<NodeRef> children;
   if (l.receiver == l.source) {
     hierarchy_.children(l.receiver, &children);
@@ -160,7 +179,6 @@ void GalerkinSolver::split(const Link& l, std::vector<Candidate>* fresh) {
         if (a != b || a.is_cluster()) fresh->push_back({0, {a, b, kUnknown, 0}});
     return;
   }
-  NodeRef side = split_side(l);
   hierarchy_.children(side, &children);
   for (NodeRef c : children)
     fresh->push_back({0, side == l.receiver ? Link{c, l.source, kUnknown, 0}
@@ -186,6 +204,7 @@ void GalerkinSolver::evaluate(std::vector<Candidate>& fresh) {
     Link& l = fresh[i].link;
     sampler_.sample(NodePoints(hierarchy_, l.receiver), NodePoints(hierarchy_, l.source),
                     lines(l), oracle_.points(), &samples);
+    samples.assume_partly_visible();
     OracleInput in{hierarchy_.area(l.receiver), hierarchy_.area(l.source), scene_.total_area(),
                    samples.F, samples.point_factors};
     l.tau = float(oracle_.kernel(in));
@@ -199,7 +218,8 @@ void GalerkinSolver::estimate_form_factors(std::vector<Link>& links) {
     Link& l = links[i];
     if (l.F == kUnknown)
       l.F = float(sampler_.transfer(NodePoints(hierarchy_, l.receiver),
-                                    NodePoints(hierarchy_, l.source), lines(l), &samples));
+                                    NodePoints(hierarchy_, l.source),
+                                    std::max(lines(l), kLinkLines), &samples));
   });
   std::erase_if(links, [](const Link& l) { return l.F == 0 && l.tau == 0; });
 }
@@ -227,29 +247,36 @@ bool GalerkinSolver::refine(std::vector<Candidate> fresh, size_t leaf_target, do
   for (const Candidate& c : fresh) offer(c);
 
   bool any = false;
-  float last = std::numeric_limits<float>::infinity();
-  std::vector<Candidate> batch;
+  // The threshold reached with a leaf budget: the value of the best pair left when the budget
+  // ran out, or (if it did not) the least value split. Values are not monotone down the
+  // hierarchy (a pair's own lines may find more than its parent's did), so the least value
+  // split can lie far below the first pair refused.
+  float reached = -1, least = std::numeric_limits<float>::infinity();
+  std::vector<std::pair<Candidate, NodeRef>> batch;  // with the side to split
   while (!queue.empty()) {
     size_t leaves = tree_.leaf_count();
     size_t room = fixed ? std::numeric_limits<size_t>::max()
                         : (leaf_target > leaves ? (leaf_target - leaves + 2) / 3 : 0);
-    // The best candidates, as many splits of leaves as the budget has room for.
+    // The best candidates, as many splits of leaves as the budget has room for; a leaf it
+    // cannot pay for counts as at minarea. The first pair that then cannot be refined at all
+    // ends the round: its value is the threshold reached.
     batch.clear();
     size_t splits = 0;
     while (!queue.empty() && batch.size() < kBatch) {
-      const Candidate& top = queue.top();
-      bool adds = top.link.receiver != top.link.source &&
-                  hierarchy_.adds_leaves(split_side(top.link));
-      if (adds && splits >= room) break;
-      splits += adds;
-      batch.push_back(top);
+      std::optional<NodeRef> side = split_side(queue.top().link, splits < room);
+      if (!side) break;
+      splits += hierarchy_.adds_leaves(*side);
+      batch.emplace_back(queue.top(), *side);
       queue.pop();
     }
-    if (batch.empty()) break;
+    if (batch.empty()) {
+      reached = queue.top().value;
+      break;
+    }
     fresh.clear();
-    for (const Candidate& c : batch) {
-      last = std::min(last, c.value);
-      split(c.link, &fresh);
+    for (const auto& [c, side] : batch) {
+      least = std::min(least, c.value);
+      split(c.link, side, &fresh);
     }
     any = true;
     evaluate(fresh);
@@ -257,12 +284,13 @@ bool GalerkinSolver::refine(std::vector<Candidate> fresh, size_t leaf_target, do
   }
   for (; !queue.empty(); queue.pop()) kept.push_back(queue.top().link);
   estimate_form_factors(kept);
-  if (!fixed && any) *epsilon = last;
+  if (!fixed && any) *epsilon = reached >= 0 ? reached : least;
   double used = fixed ? threshold : *epsilon;
   stats_.at_min_area = size_t(std::count_if(blocked.begin(), blocked.end(),
                                             [&](float v) { return v >= used; }));
   links_ = std::move(kept);
   sort_links(links_);
+  gains_ = contraction_gains(links_, hierarchy_);
   return any;
 }
 
@@ -273,7 +301,7 @@ void GalerkinSolver::iterate() {
     gather(links_, hierarchy_);
     stats_.gather_seconds += seconds_since(t0);
     t0 = SolverClock::now();
-    hierarchy_.push_pull();
+    hierarchy_.push_pull(gains_);
     stats_.push_pull_seconds += seconds_since(t0);
     ++stats_.iterations;
     double after = hierarchy_.total_power();

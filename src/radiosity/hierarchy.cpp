@@ -40,14 +40,14 @@ void Hierarchy::children(NodeRef n, std::vector<NodeRef>* out) {
   for (int k = 0; k < 4; ++k) out->push_back(NodeRef::element(tree_[e].first_child + k));
 }
 
-void Hierarchy::push_pull() {
+void Hierarchy::push_pull(std::span<const float> gain) {
   // ElementTree::push_pull adds the reflected radiosity to the leaves' radiosity: from the
   // emission, that is B = E + rho (gathered irradiance), the Jacobi update.
   const std::vector<Patch>& patches = tree_.patches();
   for (int e = 0; e < int(tree_.size()); ++e)
     if (tree_[e].is_leaf()) tree_[e].radiosity = patches[tree_[e].patch].emission;
   clusters_.push(tree_);
-  tree_.push_pull();
+  tree_.push_pull(gain);
   clusters_.pull(tree_);
 }
 
@@ -58,15 +58,15 @@ double Hierarchy::total_power() const {
   return sum;
 }
 
-SurfacePoint NodePoints::sample(PCG32& rng) const {
+SurfacePoint NodePoints::at(Point2 u) const {
   if (node_.is_cluster()) {
-    SurfacePoint point = hierarchy_.clusters().sample(node_.index(), rng);
-    point.isotropic = true;
+    SurfacePoint point = hierarchy_.clusters().at(node_.index(), u);
+    point.in_cluster = true;
     return point;
   }
   const ElementTree& tree = hierarchy_.tree();
   const Element& e = tree[node_.index()];
-  return ElementPoints(e, tree.patches()[e.patch].normal).sample(rng);
+  return ElementPoints(e, tree.patches()[e.patch].normal).at(u);
 }
 
 }  // namespace entropic

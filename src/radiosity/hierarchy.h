@@ -35,9 +35,9 @@ class Hierarchy {
 
   // After gathering, the second half of a Jacobi step: every leaf's radiosity becomes its
   // emission plus its reflectance times the irradiance it and its ancestors (elements and
-  // clusters) received; elements and clusters above take their children's area-weighted
-  // mean. Clears what was received.
-  void push_pull();
+  // clusters) received, times gain[leaf] (one per element); elements and clusters above take
+  // their children's area-weighted mean. Clears what was received.
+  void push_pull(std::span<const float> gain = {});
   // Sum of B A over the patches, as a scalar.
   double total_power() const;
 
@@ -48,13 +48,13 @@ class Hierarchy {
 };
 
 // The form-factor points of a node: over an element, or over a cluster's patches, which
-// the point-pair kernel sees as isotropic (SurfacePoint::isotropic).
+// the point-pair kernel sees as facing every way (SurfacePoint::in_cluster).
 class NodePoints final : public PointSource {
  public:
   NodePoints(const Hierarchy& hierarchy, NodeRef node) : hierarchy_(hierarchy), node_(node) {}
   uint64_t key() const override { return hierarchy_.key(node_); }
   float area() const override { return float(hierarchy_.area(node_)); }
-  SurfacePoint sample(PCG32& rng) const override;
+  SurfacePoint at(Point2 u) const override;
 
  private:
   const Hierarchy& hierarchy_;

@@ -26,4 +26,25 @@ void gather(const std::vector<Link>& links, Hierarchy& hierarchy) {
   });
 }
 
+std::vector<float> contraction_gains(const std::vector<Link>& links, const Hierarchy& hierarchy) {
+  const ElementTree& tree = hierarchy.tree();
+  const ClusterTree& clusters = hierarchy.clusters();
+  std::vector<double> element_sum(tree.size(), 0), cluster_sum(clusters.size(), 0);
+  for (const Link& l : links)
+    (l.receiver.is_cluster() ? cluster_sum : element_sum)[l.receiver.index()] += l.F;
+  // Down the hierarchy: parents come before their children in both trees.
+  for (int c = 0; c < int(clusters.size()); ++c) {
+    if (clusters[c].parent >= 0) cluster_sum[c] += cluster_sum[clusters[c].parent];
+    for (NodeRef child : clusters.children(c))
+      if (!child.is_cluster()) element_sum[child.index()] += cluster_sum[c];
+  }
+  std::vector<float> gain(tree.size(), 1);
+  for (int e = 0; e < int(tree.size()); ++e) {
+    if (tree[e].parent >= 0) element_sum[e] += element_sum[tree[e].parent];
+    double row = tree.patches()[tree[e].patch].reflectance.max_component() * element_sum[e];
+    if (row > kMaxRow) gain[e] = float(kMaxRow / row);
+  }
+  return gain;
+}
+
 }  // namespace entropic

@@ -26,4 +26,15 @@ void sort_links(std::vector<Link>& links);
 // order, so the result does not depend on the threads. `links` must be sorted.
 void gather(const std::vector<Link>& links, Hierarchy& hierarchy);
 
+// Per element, for Hierarchy::push_pull: the factor that keeps Jacobi contracting. A leaf's
+// row of the operator sums rho (largest channel) times the form factors it gathers through,
+// its own links and its ancestors'. Jacobi converges if every row is below 1; a row may
+// exceed 1/rho where overlapping coplanar polygons both pass the visibility test (the
+// office's lamp panels on their fixtures), and the iteration then diverges. Where a row
+// exceeds kMaxRow, the leaf's gain scales it to kMaxRow; elsewhere the gain is 1. (Rows of
+// the hierarchy's leaves legitimately exceed 1 where a leaf gathers through its ancestors'
+// mean form factors, so capping the form factor sums at 1 would lose power.)
+inline constexpr double kMaxRow = 0.95;
+std::vector<float> contraction_gains(const std::vector<Link>& links, const Hierarchy& hierarchy);
+
 }  // namespace entropic

@@ -108,6 +108,10 @@ class RadiosityIntegrator final : public RayIntegrator {
     for (const Patch& p : patches) emits |= !p.emission.is_black();
     if (!emits)
       warn(settings_.loc, "radiosity: the scene has no emitting surfaces; the image is black");
+    if (!settings_.solve.epsilon && settings_.solve.target_elements < patches.size())
+      warn(settings_.loc,
+           "radiosity: targetelements {} is below the scene's {} patches; no patch is subdivided",
+           settings_.solve.target_elements, patches.size());
     check_memory(patches.size());
     patch_seconds_ = seconds_since(t0);
 
