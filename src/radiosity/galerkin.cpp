@@ -11,15 +11,21 @@
 // below minarea) and recurses on the pairs of its children with the other node; a cluster's
 // link to itself becomes the links among all its children (but no patch's to itself: a
 // planar patch does not see itself). A pair whose value is 0 (it transports nothing by the
-// oracle's measure) is never refined, even with epsilon = 0. A pair that is not refined
-// becomes the link p <- q, keeping tau_pq (to re-evaluate the rule with a new B) and F_pq
-// estimated on as many lines again, of their own, by point-to-element factors
-// (FormFactorSampler::transfer): the mean of F_{x_k -> e_k} V(x_k, y_k) over receiver points
-// x_k, with y_k on element e_k of the source. Not A_q mean(F_k) from the oracle's lines: the
-// oracle accepts the pairs whose lines happened to estimate low, so that F would be biased low
-// (a closed box lost a third of its power with one line), and its variance is infinite for
-// elements that share an edge (F_k ~ 1/r^2 there), which made Jacobi diverge in a closed box
-// even at 64 lines. Links with F_pq = 0 and tau_pq = 0 are not kept.
+// oracle's measure) is never refined, even with epsilon = 0. If all of a pair's lines are
+// blocked but some face each other, the oracle reads the unoccluded kernels times Laplace's
+// (0 + 1) / (N + 2) (FormFactorSamples::assume_partly_visible): a pair refused as hidden is
+// never looked at again, and the office lost light seen through gaps (a strip of sky under a
+// window sill) to pairs refused after a few blocked lines.
+//
+// A pair that is not refined becomes the link p <- q, keeping tau_pq (to re-evaluate the rule
+// with a new B) and F_pq, estimated on lines of its own (as many as the oracle's, at least
+// kLinkLines) from point-to-element factors (FormFactorSampler::transfer): the mean of
+// F_{x_k -> e_k} V(x_k, y_k) over stratified receiver points x_k, with y_k on element e_k of
+// the source. Not A_q mean(F_k) from the oracle's lines (eq. 5.10): the oracle accepts the
+// pairs whose lines happened to estimate low, so that F would be biased low (a closed box
+// lost a third of its power with one line), and its variance is infinite for elements that
+// share an edge (F_k ~ 1/r^2 there), which made Jacobi diverge in a closed box even at 64
+// lines. Links with F_pq = 0 and tau_pq = 0 are not kept.
 //
 // Clusters (clusters.h): a cluster node's points are uniform over the areas of its patches.
 // The links' F_pq see each point on the patch it falls on, with that patch's orientation, so
@@ -28,16 +34,14 @@
 // is approximate is that a cluster has one radiosity (the area-weighted mean of its patches')
 // and spreads what it receives over its patches as one irradiance (the isotropic
 // approximation), so a link with a cluster side must be refined while the power it carries
-// matters, even where the cluster's patches mostly face away. The oracle therefore sees the
+// matters, also where the cluster's patches mostly face away. The oracle therefore takes the
 // cosine at a cluster point as |cos| (SurfacePoint::in_cluster), as if its patch faced the
-// other point: a bound on the oriented kernel, exact where the patches face each other. With
-// the oriented kernel, three quarters of the office's root pairs are 0 and a pair whose
-// lines are all 0 is never refined again; with the isotropic mean projected-area factor 1/4
-// instead, a cluster of patches facing the source (a wall) is underestimated up to 4 times
-// per side, and the office lost 9% of its power to such links spread over back faces. Its
-// OracleInput has the cluster's area (its patches' sum) and rho_p is the area-weighted mean
-// reflectance; a pair with a cluster side takes at least kClusterLines lines, since only
-// occlusion can still make all of them 0.
+// other point: a bound on the oriented kernel, exact for patches that face each other. The
+// oriented kernel is 0 for three quarters of the office's root pairs, and the isotropic mean
+// projected-area factor 1/4 underestimates a cluster of patches facing the other node (a
+// wall) up to 4 times per side. The OracleInput of a cluster has its area (its patches' sum)
+// and rho_p is the area-weighted mean reflectance; a pair with a cluster side takes at least
+// kClusterLines lines.
 //
 // Iteration (Jacobi, radiosity norm): gather (links.h) then push-pull (Hierarchy::push_pull)
 // until the total power changes by less than `tolerance` (relatively) or max_iterations; then
@@ -80,8 +84,8 @@ namespace entropic {
 namespace {
 
 constexpr int kMaxRounds = 4;
-constexpr int kClusterLines = 16;
-constexpr int kLinkLines = 4;
+constexpr int kClusterLines = 16;  // at least, for a pair with a cluster side
+constexpr int kLinkLines = 4;      // at least, for a link's F_pq (strata of the receiver)
 constexpr size_t kBatch = 256;  // candidates split between two parallel evaluations
 constexpr float kUnknown = -1;  // a candidate's F_pq before it becomes a link
 
@@ -324,11 +328,11 @@ SolverStats GalerkinSolver::run() {
           ? patches + size_t(std::llround(double(target - patches) * (1 - clusters_[0].rho)))
           : target;
   ProgressReporter progress(2 * rounds, "radiosity", settings_.quiet);
-  std::vector<Candidate> fresh{{0, {hierarchy_.root(), hierarchy_.root(), kUnknown, 0}}};
   for (int round = 0; round < rounds; ++round) {
     auto t0 = SolverClock::now();
+    std::vector<Candidate> fresh;  // the first round starts from the root's link to itself
+    if (round == 0) fresh.push_back({0, {hierarchy_.root(), hierarchy_.root(), kUnknown, 0}});
     bool split = refine(std::move(fresh), round == 0 ? first_target : target, &epsilon);
-    fresh.clear();
     stats_.refine_seconds += seconds_since(t0);
     ++stats_.rounds;
     progress.update();

@@ -69,9 +69,7 @@ TEST(GalerkinRadiosity, ClosedBoxBalancesPower) {
 // are within 35% and the area-weighted mean deviation within 3%.
 TEST(GalerkinRadiosity, UniformFurnaceIsUniform) {
   const float rho = 0.5f;
-  std::vector<Patch> box = test::closed_box(RGB(rho), -1, RGB(0));
-  for (Patch& p : box) p.emission = RGB(1);
-  PatchScene scene(box, std::vector<bool>(6, true));
+  PatchScene scene(test::furnace_box(RGB(rho), RGB(1)), std::vector<bool>(6, true));
   ElementTree tree(scene.patches());
   solve_galerkin(scene, tree, *tp(16), settings(3000));
   double limit = 1 / (1 - rho);

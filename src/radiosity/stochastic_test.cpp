@@ -47,9 +47,7 @@ TEST(StochasticRadiosity, ClosedBoxConservesPower) {
 // each leaf is within 10% of it (Monte Carlo noise and the unshot rest).
 TEST(StochasticRadiosity, UniformFurnaceIsUniform) {
   const float rho = 0.5f;
-  std::vector<Patch> box = test::closed_box(RGB(rho), -1, RGB(0));
-  for (Patch& p : box) p.emission = RGB(1);
-  PatchScene scene(box, std::vector<bool>(6, true));
+  PatchScene scene(test::furnace_box(RGB(rho), RGB(1)), std::vector<bool>(6, true));
   ElementTree tree(scene.patches());
   SolverStats stats = solve_stochastic(scene, tree, *tp(), settings(400000, 200));
   double limit = 1 / (1 - rho);

@@ -51,4 +51,11 @@ inline std::vector<Patch> closed_box(RGB rho, int emitter, RGB E) {
   return p;
 }
 
+// The closed box with every wall emitting E: B = E / (1 - rho) everywhere in the limit.
+inline std::vector<Patch> furnace_box(RGB rho, RGB E) {
+  std::vector<Patch> p = closed_box(rho, -1, RGB(0));
+  for (Patch& q : p) q.emission = E;
+  return p;
+}
+
 }  // namespace entropic::test
