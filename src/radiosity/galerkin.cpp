@@ -24,8 +24,9 @@
 // the source. Not A_q mean(F_k) from the oracle's lines (eq. 5.10): the oracle accepts the
 // pairs whose lines happened to estimate low, so that F would be biased low (a closed box
 // lost a third of its power with one line), and its variance is infinite for elements that
-// share an edge (F_k ~ 1/r^2 there), which made Jacobi diverge in a closed box even at 64
-// lines. Links with F_pq = 0 and tau_pq = 0 are not kept.
+// share an edge (F_k ~ 1/r^2 there): in a closed box Jacobi diverged at 1 and 4 lines, and at
+// 64 some leaves came out 17 times too bright. Links with F_pq = 0 and tau_pq = 0 are not
+// kept.
 //
 // Clusters (clusters.h): a cluster node's points are uniform over the areas of its patches.
 // The links' F_pq see each point on the patch it falls on, with that patch's orientation, so
@@ -63,6 +64,7 @@
 // subdivisions are made serially in queue order (value, then node indices); gathering sums
 // each receiver's links in a fixed order. One and two threads give the same bits.
 #include <tbb/combinable.h>
+#include <fmt/format.h>
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
@@ -218,18 +220,28 @@ void GalerkinSolver::evaluate(std::vector<Candidate>& fresh) {
 }
 
 void GalerkinSolver::estimate_form_factors(std::vector<Link>& links) {
+  ProgressReporter progress(int64_t(links.size()), "radiosity: link form factors",
+                            settings_.quiet);
   trace(links.size(), [&](size_t i, FormFactorSamples& samples) {
     Link& l = links[i];
     if (l.F == kUnknown)
       l.F = float(sampler_.transfer(NodePoints(hierarchy_, l.receiver),
                                     NodePoints(hierarchy_, l.source),
                                     std::max(lines(l), kLinkLines), &samples));
+    if (i % 1024 == 0) progress.update(1024);
   });
+  progress.done();
   std::erase_if(links, [](const Link& l) { return l.F == 0 && l.tau == 0; });
 }
 
 bool GalerkinSolver::refine(std::vector<Candidate> fresh, size_t leaf_target, double* epsilon) {
   bool fixed = settings_.epsilon.has_value();
+  // Progress in leaves towards the budget (with an epsilon their number is not known ahead,
+  // and only the links' form factors report).
+  size_t start = tree_.leaf_count();
+  ProgressReporter progress(int64_t(std::max(leaf_target, start + 1) - start),
+                            fmt::format("radiosity: refinement round {}", stats_.rounds + 1),
+                            settings_.quiet || fixed);
   float threshold = fixed ? float(*settings_.epsilon) : 0;
   std::priority_queue<Candidate, std::vector<Candidate>, ByValue> queue;
   std::vector<Link> kept;
@@ -282,11 +294,13 @@ bool GalerkinSolver::refine(std::vector<Candidate> fresh, size_t leaf_target, do
       least = std::min(least, c.value);
       split(c.link, side, &fresh);
     }
+    progress.update(int64_t(tree_.leaf_count() - leaves));
     any = true;
     evaluate(fresh);
     for (const Candidate& c : fresh) offer(c);
   }
   for (; !queue.empty(); queue.pop()) kept.push_back(queue.top().link);
+  progress.done();
   estimate_form_factors(kept);
   if (!fixed && any) *epsilon = reached >= 0 ? reached : least;
   double used = fixed ? threshold : *epsilon;
@@ -327,7 +341,6 @@ SolverStats GalerkinSolver::run() {
       target > patches
           ? patches + size_t(std::llround(double(target - patches) * (1 - clusters_[0].rho)))
           : target;
-  ProgressReporter progress(2 * rounds, "radiosity", settings_.quiet);
   for (int round = 0; round < rounds; ++round) {
     auto t0 = SolverClock::now();
     std::vector<Candidate> fresh;  // the first round starts from the root's link to itself
@@ -335,13 +348,10 @@ SolverStats GalerkinSolver::run() {
     bool split = refine(std::move(fresh), round == 0 ? first_target : target, &epsilon);
     stats_.refine_seconds += seconds_since(t0);
     ++stats_.rounds;
-    progress.update();
     // With unchanged links the B of the last round is already the solution.
     if (round > 0 && !split) break;
     iterate();
-    progress.update();
   }
-  progress.done();
   stats_.links = links_.size();
   stats_.epsilon = epsilon;
   return stats_;
