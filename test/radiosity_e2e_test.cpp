@@ -41,6 +41,38 @@ Image cornell_with_threads(int threads) {
   return render_description(cornell_radiosity(32, 2));
 }
 
+SceneDescription cornell_with_solver(const std::string& solver) {
+  SceneDescription d = read_file_at(kCornell + "scene.pbrt", 32, 32, 4);
+  d.integrator.name = "radiosity";
+  d.integrator.params = ParamDict();
+  d.integrator.params.set_string("solver", solver);
+  d.integrator.params.set_int("targetelements", 2000);
+  return d;
+}
+
+// Both solvers solve the same radiosity equation, so the images' means agree. Measured: the
+// Galerkin image is 2.3-3.1% darker per channel at 2000 elements, partly from the cluster
+// approximation (a cluster spreads what it receives over all its patches, so the faces inside
+// the blocks get light that rays never bring there); the bound adds the stochastic solver's
+// unshot rest.
+TEST(Radiosity, GalerkinAndStochasticRenderTheCornellBoxAlike) {
+  RGB galerkin = mean_rgb(render_description(cornell_with_solver("galerkin")));
+  RGB stochastic = mean_rgb(render_description(cornell_with_solver("stochastic")));
+  for (int c = 0; c < 3; ++c) {
+    EXPECT_GT(stochastic[c], 0.01f) << c;
+    EXPECT_NEAR(galerkin[c], stochastic[c], 0.06f * stochastic[c]) << c;
+  }
+}
+
+TEST(Radiosity, UnknownSolverNamesTheValidOnes) {
+  try {
+    build_scene(cornell_with_solver("jacobi"));
+    FAIL() << "no error";
+  } catch (const SceneError& e) {
+    EXPECT_EQ(e.message(), "unknown radiosity solver 'jacobi'; valid: stochastic, galerkin");
+  }
+}
+
 TEST(Radiosity, OneAndTwoThreadsGiveBitwiseIdenticalImages) {
   EXPECT_TRUE(images_identical(cornell_with_threads(1), cornell_with_threads(2)));
 }

@@ -101,7 +101,7 @@ TEST_F(Cli, RadiosityWarnsOnceAboutANonDiffuseMaterial) {
   std::string scene = write("s.pbrt", R"(LookAt 0 0 5  0 0 0  0 1 0
 Camera "perspective"
 Film "rgb" "integer xresolution" [ 8 ] "integer yresolution" [ 8 ]
-Integrator "radiosity" "integer rays" 2000 "integer targetelements" 20
+Integrator "radiosity" "integer rays" 2000 "integer targetelements" 200
 WorldBegin
 AreaLightSource "diffuse" "rgb L" [ 1 1 1 ]
 Shape "trianglemesh" "point3 P" [ -1 -1 3  -1 1 3  1 1 3  1 -1 3 ] "integer indices" [ 0 1 2  0 2 3 ]

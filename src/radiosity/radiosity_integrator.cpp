@@ -58,14 +58,14 @@ class RadiosityIntegrator final : public RayIntegrator {
   RenderStats render(Scene& scene, const RenderOptions& options) override {
     quiet_ = options.quiet;
     RenderStats stats = RayIntegrator::render(scene, options);
-    auto t0 = std::chrono::steady_clock::now();
+    auto t0 = SolverClock::now();
     if (scene.film->settings().write_maps)
       scene.film->add_picture(
           "mesh", mesh_picture(*scene.camera, scene.film->pixel_bounds(), scene.film->settings().scale,
                                [&](const Ray& ray) { return shade(ray); }));
     if (!options.export_mesh.empty()) write_mesh_ply(options.export_mesh, *tree_, *vertices_);
     double output_seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        std::chrono::duration<double>(SolverClock::now() - t0).count();
     describe(stats, output_seconds);
     return stats;
   }
@@ -89,13 +89,17 @@ class RadiosityIntegrator final : public RayIntegrator {
                     light->type() == LightType::Infinite  ? "n infinite"
                     : light->type() == LightType::DeltaDirection ? " distant"
                                                                   : " point or spot");
-    auto t0 = std::chrono::steady_clock::now();
+    auto t0 = SolverClock::now();
     patches_ = std::make_unique<PatchScene>(scene, settings_.patches);
     const std::vector<Patch>& patches = patches_->patches();
     bool emits = false;
     for (const Patch& p : patches) emits |= !p.emission.is_black();
     if (!emits)
       warn(settings_.loc, "radiosity: the scene has no emitting surfaces; the image is black");
+    if (!settings_.solve.epsilon && settings_.solve.target_elements < patches.size())
+      warn(settings_.loc,
+           "radiosity: targetelements {} is below the scene's {} patches; no patch is subdivided",
+           settings_.solve.target_elements, patches.size());
     check_memory(patches.size());
     patch_seconds_ = seconds_since(t0);
 
@@ -104,17 +108,14 @@ class RadiosityIntegrator final : public RayIntegrator {
     SolverSettings solve = settings_.solve;
     solve.min_area = settings_.min_area.value_or(1e-6 * patches_->total_area());
     solve.quiet = quiet_;
-    t0 = std::chrono::steady_clock::now();
-    solver_stats_ = solve_stochastic(*patches_, *tree_, *settings_.oracle, solve);
+    t0 = SolverClock::now();
+    auto solve_with = settings_.solver == "galerkin" ? solve_galerkin : solve_stochastic;
+    solver_stats_ = solve_with(*patches_, *tree_, *settings_.oracle, solve);
     solve_seconds_ = seconds_since(t0);
     vertices_ = std::make_unique<VertexRadiosity>(*tree_);
   }
 
  private:
-  static double seconds_since(std::chrono::steady_clock::time_point t0) {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  }
-
   // Refuses, before allocating, a solution that would not fit in memory.
   void check_memory(size_t patches) const {
     constexpr double kHitBytes = 96, kElementBytes = sizeof(Element) + 4 * sizeof(RGB);
@@ -224,6 +225,10 @@ class RadiosityIntegrator final : public RayIntegrator {
                     patch_seconds_, s.shoot_seconds, s.refine_seconds, s.push_pull_seconds,
                     output_seconds),
         fmt::format("peak memory      {:.0f} MiB", peak_memory_mb())};
+    if (settings_.solver == "galerkin")
+      stats.method_details.push_back(fmt::format(
+          "galerkin         {} links after {} refinement rounds; {:.3f} s gathering", s.links,
+          s.rounds, s.gather_seconds));
   }
 
   RadiositySettings settings_;
@@ -240,9 +245,9 @@ std::shared_ptr<Integrator> create(const ParamDict& params, const IntegratorCont
   RadiositySettings s;
   s.loc = params.loc();
   s.solver = params.get_string("solver", "stochastic");
-  if (s.solver != "stochastic")
-    throw_error(params.find("solver")->loc, "unknown radiosity solver '{}'; valid: stochastic",
-                s.solver);
+  if (s.solver != "stochastic" && s.solver != "galerkin")
+    throw_error(params.find("solver")->loc,
+                "unknown radiosity solver '{}'; valid: stochastic, galerkin", s.solver);
   long long rays = params.get_int("rays", 1000000);
   if (rays < 1) throw_error(params.find("rays")->loc, "'rays' must be at least 1");
   s.solve.rays = uint64_t(rays);
@@ -292,14 +297,17 @@ const Registrar kRegistrar(
                "Hierarchical radiosity (diffuse global illumination on an adaptive mesh); "
                "parameters it does not declare go to the oracle (e.g. \"integer lines\")",
                {{"solver", "string", "stochastic",
-                 "stochastic: hierarchical Monte Carlo radiosity (stochastic Jacobi)"},
+                 "stochastic: hierarchical Monte Carlo radiosity (stochastic Jacobi); galerkin: "
+                 "deterministic hierarchical radiosity with links and clusters (Jacobi, BF "
+                 "refinement)"},
                 {"oracle", "string", "tp", "refinement oracle (entropic --list-plugins)"},
                 {"rays", "integer", "1000000", "power-distribution rays in all (stochastic)"},
                 {"epsilon", "float", "", "oracle threshold: refine while rho_i tau_ij B_j >= it"},
                 {"targetelements", "integer", "10000",
                  "instead of epsilon: end with this many leaf elements (the threshold is found)"},
                 {"minarea", "float", "", "no element smaller; default 1e-6 of the total area"},
-                {"maxiterations", "integer", "50", "iterations at most"},
+                {"maxiterations", "integer", "50",
+                 "iterations at most (galerkin: per refinement round)"},
                 {"seed", "integer", "0", "random seed of the solution"},
                 {"divisions", "integer", "8",
                  "spheres, disks, cylinders and curved patches become divisions^2 patches"},

@@ -22,7 +22,6 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <queue>
 
@@ -35,11 +34,6 @@
 namespace entropic {
 
 namespace {
-
-using Clock = std::chrono::steady_clock;
-double since(Clock::time_point t0) {
-  return std::chrono::duration<double>(Clock::now() - t0).count();
-}
 
 constexpr float kNoValue = -kInfinity;
 
@@ -89,11 +83,6 @@ class StochasticSolver {
   // Fills the value of every hit in `c` at its node's level and returns the node's priority
   // (kNoValue if the node cannot be split).
   float evaluate(Candidate& c, const std::vector<Source>& sources, SolverStats& local);
-  bool splittable(int node) const {
-    const Element& e = tree_[node];
-    if (!e.is_leaf()) return true;
-    return e.level < kMaxElementLevel && e.area * 0.25 >= settings_.min_area;
-  }
   void refine(const std::vector<Source>& sources, size_t leaf_target, double* epsilon);
   void deposit(double epsilon);
 
@@ -165,10 +154,10 @@ void StochasticSolver::shoot(const std::vector<Source>& sources, uint64_t rays, 
 
 float StochasticSolver::evaluate(Candidate& c, const std::vector<Source>& sources,
                                  SolverStats& local) {
-  auto t0 = Clock::now();
+  auto t0 = SolverClock::now();
   const Element& node = tree_[c.node];
   int level = node.level;
-  if (!splittable(c.node)) {
+  if (!tree_.splittable(c.node, settings_.min_area)) {
     for (uint32_t h : c.hits) hits_[h].value[level] = kNoValue;
     return kNoValue;
   }
@@ -184,9 +173,9 @@ float StochasticSolver::evaluate(Candidate& c, const std::vector<Source>& source
     const Element& source = tree_[sources[s].element];
     sampler_.sample(node, source, oracle_.lines(), oracle_.points(), &samples);
     OracleInput in{node.area, source.area, scene_.total_area(), samples.F, samples.point_factors};
-    auto k0 = Clock::now();
+    auto k0 = SolverClock::now();
     double kernel = oracle_.kernel(in);
-    local.oracle_seconds += since(k0);
+    local.oracle_seconds += seconds_since(k0);
     float value = float(rho * kernel * scalar_of(sources[s].unshot));
     ++local.oracle_calls;
     for (; i < c.hits.size() && hits_[c.hits[i]].source == s; ++i) {
@@ -197,13 +186,13 @@ float StochasticSolver::evaluate(Candidate& c, const std::vector<Source>& source
   }
   local.form_factor_rays += samples.rays;
   local.singular_pairs += samples.singular;
-  local.refine_thread_seconds += since(t0);
+  local.refine_thread_seconds += seconds_since(t0);
   return priority;
 }
 
 void StochasticSolver::refine(const std::vector<Source>& sources, size_t leaf_target,
                               double* epsilon) {
-  auto start = Clock::now();
+  auto start = SolverClock::now();
   double parallel_seconds = 0;  // wall time of the parallel kernel evaluations
   bool fixed = settings_.epsilon.has_value();
   std::vector<std::unique_ptr<Candidate>> store;
@@ -212,11 +201,11 @@ void StochasticSolver::refine(const std::vector<Source>& sources, size_t leaf_ta
   // Evaluates new candidates in parallel, then queues them in order.
   auto admit = [&](std::vector<std::unique_ptr<Candidate>>& fresh) {
     std::vector<SolverStats> local(fresh.size());
-    auto t0 = Clock::now();
+    auto t0 = SolverClock::now();
     tbb::parallel_for(size_t(0), fresh.size(), [&](size_t i) {
       fresh[i]->priority = evaluate(*fresh[i], sources, local[i]);
     });
-    parallel_seconds += since(t0);
+    parallel_seconds += seconds_since(t0);
     for (size_t i = 0; i < fresh.size(); ++i) {
       stats_.oracle_calls += local[i].oracle_calls;
       stats_.form_factor_rays += local[i].form_factor_rays;
@@ -281,7 +270,7 @@ void StochasticSolver::refine(const std::vector<Source>& sources, size_t leaf_ta
   }
   if (!fixed) *epsilon = last;
   // The serial rest (queueing, splitting, routing hits) counts once.
-  stats_.refine_thread_seconds += since(start) - parallel_seconds;
+  stats_.refine_thread_seconds += seconds_since(start) - parallel_seconds;
 }
 
 void StochasticSolver::deposit(double epsilon) {
@@ -329,11 +318,11 @@ SolverStats StochasticSolver::run() {
     rays = std::min(rays, remaining);
     if (remaining - rays < min_batch) rays = remaining;
 
-    auto t0 = Clock::now();
+    auto t0 = SolverClock::now();
     shoot(sources, rays, iteration);
-    stats_.shoot_seconds += since(t0);
+    stats_.shoot_seconds += seconds_since(t0);
 
-    t0 = Clock::now();
+    t0 = SolverClock::now();
     size_t target = 0;
     if (!settings_.epsilon) {
       // This iteration's share of the leaf budget, as its share of all the power shot.
@@ -344,11 +333,11 @@ SolverStats StochasticSolver::run() {
     }
     refine(sources, target, &epsilon);
     deposit(epsilon);
-    stats_.refine_seconds += since(t0);
+    stats_.refine_seconds += seconds_since(t0);
 
-    t0 = Clock::now();
+    t0 = SolverClock::now();
     tree_.push_pull();
-    stats_.push_pull_seconds += since(t0);
+    stats_.push_pull_seconds += seconds_since(t0);
 
     double unshot = 0;
     for (int e = 0; e < int(tree_.size()); ++e)
@@ -362,7 +351,7 @@ SolverStats StochasticSolver::run() {
   }
   progress.done();
   for (int e = 0; e < int(tree_.size()); ++e)
-    if (tree_[e].is_leaf() && !splittable(e)) ++stats_.at_min_area;
+    if (tree_[e].is_leaf() && !tree_.splittable(e, settings_.min_area)) ++stats_.at_min_area;
   hits_.clear();
   hits_.shrink_to_fit();
   stats_.epsilon = epsilon;
