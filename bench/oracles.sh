@@ -9,7 +9,9 @@
 # seeds (default 5). Each oracle keeps its default lines per link (tp, ti 1; rs 10 x 10;
 # the others 10), as the thesis does.
 # Prints one JSON row per (scene, oracle, alpha): elements, links evaluated, rays of both
-# kinds, solve seconds and RMSEa/RMSEp/PSNRa/PSNRp (8-bit, entropic diff) as the mean over
+# kinds, solve seconds, the oracle kernels' share of the refinement's thread time (their own
+# cost beyond their form-factor rays; the budget is 10%) and RMSEa/RMSEp/PSNRa/PSNRp (8-bit,
+# entropic diff) as the mean over
 # the seeds with a 95% interval (Student t); the Gouraud image and mesh picture of seed 0 go
 # to the output folder.
 # Usage: bench/oracles.sh [path/to/entropic] [output folder]   (defaults: build/entropic, a
@@ -57,12 +59,13 @@ for entry in "${scenes[@]}"; do
         power=$(sed -n 's/^  rays *\([0-9]*\) power.*/\1/p' "$tmp/log")
         ff=$(sed -n 's/^  rays .*, \([0-9]*\) form factors.*/\1/p' "$tmp/log")
         solve=$(sed -n 's/.* \([0-9.]*\) s solve.*/\1/p' "$tmp/log")
+        share=$(sed -n 's/.*its kernels \([0-9.]*\)% of.*/\1/p' "$tmp/log")
         echo "$leaves $links $power $ff $solve $(echo "$metrics" | json_field rmse_a)" \
              "$(echo "$metrics" | json_field rmse_p) $(echo "$metrics" | json_field psnr_a)" \
-             "$(echo "$metrics" | json_field psnr_p)" >> "$tmp/rows"
+             "$(echo "$metrics" | json_field psnr_p) $share" >> "$tmp/rows"
       done
       awk -v scene="$name" -v oracle="$oracle" -v alpha="$alpha" -v n="$seeds" '
-        { for (i = 1; i <= 9; ++i) { s[i] += $i; q[i] += $i * $i } }
+        { for (i = 1; i <= 10; ++i) { s[i] += $i; q[i] += $i * $i } }
         END {
           # two-sided 95% Student t quantiles for n - 1 degrees of freedom
           split("12.706 4.303 3.182 2.776 2.571 2.447 2.365 2.306 2.262", t, " ")
@@ -74,6 +77,7 @@ for entry in "${scenes[@]}"; do
             if (i <= 5) printf ", \"%s\": %.6g", k[i], m
             else printf ", \"%s\": [%.3f, %.3f]", k[i], m, tq * sqrt(v / n)
           }
+          printf ", \"oracle_share_percent\": %.2f", s[10] / n
           printf "}\n"
         }' "$tmp/rows"
     done
