@@ -173,9 +173,16 @@ float StochasticSolver::evaluate(Candidate& c, const std::vector<Source>& source
     const Element& source = tree_[sources[s].element];
     sampler_.sample(node, source, oracle_.lines(), oracle_.points(), &samples);
     OracleInput in{node.area, source.area, scene_.total_area(), samples.F, samples.point_factors};
-    auto k0 = SolverClock::now();
-    double kernel = oracle_.kernel(in);
-    local.oracle_seconds += seconds_since(k0);
+    // The kernel's own time, measured on one pair in 16 (chosen by the pair's keys) so that
+    // the clock, which costs as much as a cheap kernel, does not inflate it.
+    double kernel;
+    if ((mix_bits(node.key() ^ (source.key() << 1)) & 15) == 0) {
+      auto k0 = SolverClock::now();
+      kernel = oracle_.kernel(in);
+      local.oracle_seconds += 16 * seconds_since(k0);
+    } else {
+      kernel = oracle_.kernel(in);
+    }
     float value = float(rho * kernel * scalar_of(sources[s].unshot));
     ++local.oracle_calls;
     for (; i < c.hits.size() && hits_[c.hits[i]].source == s; ++i) {
