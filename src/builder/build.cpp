@@ -10,12 +10,9 @@ namespace entropic {
 
 namespace {
 
-// pbrt-v4's defaults for directives a scene leaves out (entropic has no "zsobol": "sobol").
 constexpr const char* kDefaultCamera = "perspective";
-constexpr const char* kDefaultSampler = "sobol";
 constexpr const char* kDefaultFilter = "gaussian";
 constexpr const char* kDefaultFilm = "rgb";
-constexpr const char* kDefaultIntegrator = "path";
 constexpr const char* kDefaultMaterial = "diffuse";
 
 std::string name_or(const SceneEntity& e, const char* def) {

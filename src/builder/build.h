@@ -10,6 +10,11 @@
 
 namespace entropic {
 
+// pbrt-v4's defaults for directives a scene leaves out (entropic has no "zsobol": "sobol";
+// pbrt-v4's "volpath" is an alias of "path"). The command-line overrides need them too.
+inline constexpr const char* kDefaultSampler = "sobol";
+inline constexpr const char* kDefaultIntegrator = "path";
+
 struct BuiltScene {
   Scene scene;
   std::shared_ptr<Integrator> integrator;

@@ -1,5 +1,6 @@
 #include "builder/integrator_overrides.h"
 
+#include "builder/build.h"
 #include "builder/cli_parameter.h"
 #include "integrators/integrator.h"
 #include "radiosity/oracle.h"
@@ -12,7 +13,7 @@ namespace {
 constexpr const char* kRadiosity = "radiosity";
 
 std::string canonical_integrator(const std::string& name) {
-  if (name.empty()) return "path";  // pbrt-v4's default (volpath, here an alias of path)
+  if (name.empty()) return kDefaultIntegrator;
   const PluginInfo* info = integrator_registry().info(name);
   return info ? info->name : name;
 }
@@ -98,7 +99,7 @@ void apply_integrator_overrides(SceneEntity& integrator, const SceneOverrides& o
 void apply_param_overrides(SceneDescription& d, const std::vector<ParamOverride>& overrides) {
   const PluginInfo* integrator = integrator_registry().info(canonical_integrator(d.integrator.name));
   const PluginInfo* oracle = oracle_of(d.integrator);
-  const PluginInfo* sampler = sampler_registry().info(d.sampler.name.empty() ? "sobol" : d.sampler.name);
+  const PluginInfo* sampler = sampler_registry().info(d.sampler.name.empty() ? kDefaultSampler : d.sampler.name);
   for (const ParamOverride& o : overrides) {
     Parameter p = parse_cli_parameter(o.declaration, o.values);
     bool to_integrator = declared_param(integrator, p.name) || declared_param(oracle, p.name);

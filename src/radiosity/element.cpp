@@ -6,10 +6,6 @@ namespace entropic {
 
 namespace {
 
-float triangle_area(const Point3& a, const Point3& b, const Point3& c) {
-  return 0.5f * length(cross(b - a, c - a));
-}
-
 Point3 mid(const Point3& a, const Point3& b) { return (a + b) * 0.5f; }
 std::array<int32_t, 2> mid(const std::array<int32_t, 2>& a, const std::array<int32_t, 2>& b) {
   return {(a[0] + b[0]) / 2, (a[1] + b[1]) / 2};

@@ -13,11 +13,11 @@
 
 namespace entropic {
 
-namespace {
-
 float triangle_area(const Point3& a, const Point3& b, const Point3& c) {
   return 0.5f * length(cross(b - a, c - a));
 }
+
+namespace {
 
 float polygon_area(const std::array<Point3, 4>& v, int count) {
   float area = triangle_area(v[0], v[1], v[2]);
@@ -190,7 +190,7 @@ Point3 Patch::point(float a, float b) const {
   return bottom * (1 - b) + top * b;
 }
 
-std::array<float, 2> Patch::coordinates(const Point3& p) const {
+std::array<float, 2> Patch::raw_coordinates(const Point3& p) const {
   if (corner_count == 3) {
     // Barycentrics from the sub-triangle areas (projected on the normal).
     Vec3 e1 = corners[1] - corners[0], e2 = corners[2] - corners[0], d = p - corners[0];
@@ -217,6 +217,19 @@ std::array<float, 2> Patch::coordinates(const Point3& p) const {
     if (std::abs(ds) + std::abs(dt) < 1e-7f) break;
   }
   return {s, t};
+}
+
+std::array<float, 2> Patch::coordinates(const Point3& p) const {
+  // Hits on an edge can land a rounding error outside.
+  auto [a, b] = raw_coordinates(p);
+  a = std::clamp(a, 0.0f, 1.0f);
+  b = std::clamp(b, 0.0f, 1.0f);
+  if (corner_count == 3 && a + b > 1) {
+    float sum = a + b;
+    a /= sum;
+    b /= sum;
+  }
+  return {a, b};
 }
 
 PatchScene::PatchScene(const Scene& scene, const PatchOptions& options) {

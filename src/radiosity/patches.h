@@ -38,9 +38,14 @@ struct Patch {
   // The point at patch coordinates (a, b): bilinear (s, t) for quads, barycentrics (b1, b2)
   // of corners 1 and 2 for triangles.
   Point3 point(float a, float b) const;
-  // The patch coordinates of a point on (or next to) the patch plane.
+  // The patch coordinates of a point on (or next to) the patch, kept inside the patch.
   std::array<float, 2> coordinates(const Point3& p) const;
+
+ private:
+  std::array<float, 2> raw_coordinates(const Point3& p) const;
 };
+
+float triangle_area(const Point3& a, const Point3& b, const Point3& c);
 
 struct PatchOptions {
   int divisions = 8;  // analytic shapes (spheres, disks, ...) become divisions^2 cells

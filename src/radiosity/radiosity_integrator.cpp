@@ -7,7 +7,6 @@
 #include <sys/resource.h>
 #include <unistd.h>
 
-#include <chrono>
 #include <fmt/format.h>
 
 #include "core/rng.h"
@@ -64,9 +63,7 @@ class RadiosityIntegrator final : public RayIntegrator {
           "mesh", mesh_picture(*scene.camera, scene.film->pixel_bounds(), scene.film->settings().scale,
                                [&](const Ray& ray) { return shade(ray); }));
     if (!options.export_mesh.empty()) write_mesh_ply(options.export_mesh, *tree_, *vertices_);
-    double output_seconds =
-        std::chrono::duration<double>(SolverClock::now() - t0).count();
-    describe(stats, output_seconds);
+    describe(stats, seconds_since(t0));
     return stats;
   }
 
@@ -171,14 +168,6 @@ class RadiosityIntegrator final : public RayIntegrator {
 
   ShadedHit shade_hit(const PatchHit& hit) const {
     auto [a, b] = patches_->patches()[hit.patch].coordinates(hit.p);
-    const Patch& patch = patches_->patches()[hit.patch];
-    a = std::clamp(a, 0.0f, 1.0f);
-    b = std::clamp(b, 0.0f, 1.0f);
-    if (patch.corner_count == 3 && a + b > 1) {
-      float sum = a + b;
-      a /= sum;
-      b /= sum;
-    }
     int leaf = tree_->leaf_at(hit.patch, &a, &b);
     RGB B = settings_.shading == Shading::Flat ? (*tree_)[leaf].radiosity : vertices_->at(leaf, a, b);
     return {clamp_zero(B) * kInvPi, leaf};

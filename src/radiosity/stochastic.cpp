@@ -136,13 +136,8 @@ void StochasticSolver::shoot(const std::vector<Source>& sources, uint64_t rays, 
       Hit& h = hits_[r];
       h.node = hit->patch;
       auto [a, b] = patches[hit->patch].coordinates(hit->p);
-      h.a = std::clamp(a, 0.0f, 1.0f);
-      h.b = std::clamp(b, 0.0f, 1.0f);
-      if (patches[hit->patch].corner_count == 3 && h.a + h.b > 1) {
-        float sum = h.a + h.b;
-        h.a /= sum;
-        h.b /= sum;
-      }
+      h.a = a;
+      h.b = b;
       h.source = int(s);
       h.power = source.unshot * float(power_per_ray / scalar_of(source.unshot));
     }
