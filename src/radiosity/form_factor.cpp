@@ -32,16 +32,17 @@ bool FormFactorSamples::assume_partly_visible() {
 float FormFactorSampler::unoccluded_kernel(const SurfacePoint& x, const SurfacePoint& y,
                                            FormFactorSamples* out) const {
   Vec3 d = y.p - x.p;
-  float r2 = length_squared(d);
   // Both times r.
   float cos_x = x.in_cluster ? std::abs(dot(x.n, d)) : dot(x.n, d);
   float cos_y = y.in_cluster ? std::abs(dot(y.n, d)) : -dot(y.n, d);
   if (!(cos_x > 0 && cos_y > 0)) return 0;
+  // The cosines' r^2 is the true one (their ratio stays <= 1); the kernel's is bounded below.
+  float len2 = length_squared(d);
+  float r2 = len2;
   if (r2 < min_distance2_) {
     ++out->singular;
     r2 = min_distance2_;
   }
-  float len2 = length_squared(d);
   return cos_x * cos_y / (len2 * kPi * r2);
 }
 
