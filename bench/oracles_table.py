@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Markdown tables of bench/oracles.sh's JSON rows beside the thesis' numbers (Tables 5.1-5.6
 and 6.2, as the thesis digest transcribes them): RMSEa / RMSEp / PSNRa / PSNRp, entropic's as
-the mean over seeds with the 95% interval of RMSEa.
+the mean over seeds with the 95% interval of RMSEa, and the oracle kernels' share of the
+refinement's thread time (their own cost, beyond their form-factor rays).
 Usage: bench/oracles.sh | bench/oracles_table.py"""
 import json
 import sys
@@ -45,8 +46,8 @@ def main():
             scenes.append(r["scene"])
     for scene in scenes:
         print(f"\n**{scene}**\n")
-        print("| oracle | entropic RMSEa (±95%) | RMSEp | PSNRa | PSNRp | thesis RMSEa / RMSEp / PSNRa / PSNRp | form-factor rays | solve s |")
-        print("|---|---|---|---|---|---|---|---|")
+        print("| oracle | entropic RMSEa (±95%) | RMSEp | PSNRa | PSNRp | thesis RMSEa / RMSEp / PSNRa / PSNRp | form-factor rays | solve s | kernels % |")
+        print("|---|---|---|---|---|---|---|---|---|")
         for r in rows:
             if r["scene"] != scene:
                 continue
@@ -55,7 +56,8 @@ def main():
             t = " / ".join(f"{v:.3f}" for v in thesis) if thesis else "—"
             print(f"| {label(r['oracle'], alpha)} | {r['rmse_a'][0]:.3f} ± {r['rmse_a'][1]:.3f} | "
                   f"{r['rmse_p'][0]:.3f} | {r['psnr_a'][0]:.3f} | {r['psnr_p'][0]:.3f} | {t} | "
-                  f"{r['form_factor_rays'] / 1e6:.2f} M | {r['solve_seconds']:.2f} |")
+                  f"{r['form_factor_rays'] / 1e6:.2f} M | {r['solve_seconds']:.2f} | "
+                  f"{r['oracle_share_percent']:.1f} |")
 
 
 if __name__ == "__main__":

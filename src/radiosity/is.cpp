@@ -19,18 +19,18 @@ namespace {
 
 class InformationSmoothness final : public Oracle {
  public:
-  InformationSmoothness(int lines, double alpha) : Oracle(lines), alpha_(alpha) {}
+  InformationSmoothness(int lines, double alpha) : Oracle(lines), h_(alpha) {}
   double kernel(const OracleInput& in) const override {
     ValueStats F = sample_stats(in.F);
     if (F.count == 0) return 0;
-    double h = hct_term(in.source_area * F.mean(), alpha_);
-    double h_min = hct_term(in.source_area * F.min, alpha_);
-    double h_max = hct_term(in.source_area * F.max, alpha_);
+    double h = h_(in.source_area * F.mean());
+    double h_min = h_(in.source_area * F.min);
+    double h_max = h_(in.source_area * F.max);
     return in.receiver_area * std::max(std::abs(h - h_min), std::abs(h_max - h));
   }
 
  private:
-  double alpha_;
+  HctTerm h_;
 };
 
 constexpr int kDefaultLines = 10;

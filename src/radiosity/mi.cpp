@@ -29,19 +29,19 @@ namespace {
 class MutualInformation final : public Oracle {
  public:
   MutualInformation(int lines, double alpha)
-      : Oracle(lines), alpha_(alpha), area_exponent_(is_shannon_limit(alpha) ? -1 : alpha - 2) {}
+      : Oracle(lines), h_(alpha), area_exponent_(is_shannon_limit(alpha) ? -1 : alpha - 2) {}
   double kernel(const OracleInput& in) const override {
     if (in.F.empty()) return 0;
     double mean_h = 0;
-    for (float f : in.F) mean_h += hct_term(f, alpha_);
+    for (float f : in.F) mean_h += h_(f);
     mean_h /= double(in.F.size());
     // Rounding can leave a hair below 0 for equal samples.
-    double gap = std::max(0.0, hct_term(sample_stats(in.F).mean(), alpha_) - mean_h);
+    double gap = std::max(0.0, h_(sample_stats(in.F).mean()) - mean_h);
     return in.receiver_area * in.source_area * std::pow(in.total_area, area_exponent_) * gap;
   }
 
  private:
-  double alpha_;
+  HctTerm h_;
   double area_exponent_;  // alpha - 2, exactly -1 in the Shannon limit
 };
 

@@ -83,6 +83,7 @@ class StochasticSolver {
   // Fills the value of every hit in `c` at its node's level and returns the node's priority
   // (kNoValue if the node cannot be split).
   float evaluate(Candidate& c, const std::vector<Source>& sources, SolverStats& local);
+  double timed_kernel(const OracleInput& in, SolverStats& local) const;
   void refine(const std::vector<Source>& sources, size_t leaf_target, double* epsilon);
   void deposit(double epsilon);
 
@@ -147,6 +148,23 @@ void StochasticSolver::shoot(const std::vector<Source>& sources, uint64_t rays, 
   stats_.escaped_rays += rays - hits_.size();
 }
 
+// The kernel's own time, measured on one pair in 16 (chosen by the pair's keys) as the mean
+// of a few calls between two clock reads, since one read costs as much as a cheap kernel. The
+// repeats are taken out of the refinement's time again, and an interval far beyond any
+// kernel (rs on 100 samples takes a few microseconds) is the thread being preempted, which
+// the factor of 16 would otherwise turn into a share of several percent: it is not counted.
+double StochasticSolver::timed_kernel(const OracleInput& in, SolverStats& local) const {
+  constexpr int kRepeats = 4;
+  constexpr double kPreempted = 1e-4;  // seconds per call
+  double kernel = 0;
+  auto k0 = SolverClock::now();
+  for (int r = 0; r < kRepeats; ++r) kernel = oracle_.kernel(in);
+  double per_call = seconds_since(k0) / kRepeats;
+  local.refine_thread_seconds -= (kRepeats - 1) * per_call;
+  if (per_call < kPreempted) local.oracle_seconds += 16 * per_call;
+  return kernel;
+}
+
 float StochasticSolver::evaluate(Candidate& c, const std::vector<Source>& sources,
                                  SolverStats& local) {
   auto t0 = SolverClock::now();
@@ -168,16 +186,9 @@ float StochasticSolver::evaluate(Candidate& c, const std::vector<Source>& source
     const Element& source = tree_[sources[s].element];
     sampler_.sample(node, source, oracle_.lines(), oracle_.points(), &samples);
     OracleInput in{node.area, source.area, scene_.total_area(), samples.F, samples.point_factors};
-    // The kernel's own time, measured on one pair in 16 (chosen by the pair's keys) so that
-    // the clock, which costs as much as a cheap kernel, does not inflate it.
-    double kernel;
-    if ((mix_bits(node.key() ^ (source.key() << 1)) & 15) == 0) {
-      auto k0 = SolverClock::now();
-      kernel = oracle_.kernel(in);
-      local.oracle_seconds += 16 * seconds_since(k0);
-    } else {
-      kernel = oracle_.kernel(in);
-    }
+    double kernel = (mix_bits(node.key() ^ (source.key() << 1)) & 15) == 0
+                        ? timed_kernel(in, local)
+                        : oracle_.kernel(in);
     float value = float(rho * kernel * scalar_of(sources[s].unshot));
     ++local.oracle_calls;
     for (; i < c.hits.size() && hits_[c.hits[i]].source == s; ++i) {

@@ -16,14 +16,14 @@ namespace {
 
 class TransportedInformation final : public Oracle {
  public:
-  TransportedInformation(int lines, double alpha) : Oracle(lines), alpha_(alpha) {}
+  TransportedInformation(int lines, double alpha) : Oracle(lines), h_(alpha) {}
   double kernel(const OracleInput& in) const override {
     double F_ij = std::min(1.0, in.source_area * sample_stats(in.F).mean());
-    return in.receiver_area * hct_term(F_ij, alpha_);
+    return in.receiver_area * h_(F_ij);
   }
 
  private:
-  double alpha_;
+  HctTerm h_;
 };
 
 constexpr int kDefaultLines = 1;
