@@ -1,6 +1,9 @@
 #include "core/file_path.h"
 
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
+#include <fstream>
 
 namespace entropic {
 
@@ -8,6 +11,22 @@ std::string resolve_path(const std::string& search_directory, const std::string&
   std::filesystem::path p(name);
   if (p.is_absolute() || search_directory.empty()) return name;
   return (std::filesystem::path(search_directory) / p).lexically_normal().string();
+}
+
+std::string read_file(const std::string& path) {
+  auto fail = [](const std::string& reason) { throw FileReadError(reason); };
+  // A directory opens as a stream on Linux and fails only on the first read, with a message
+  // from the library that names neither the file nor the cause.
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) fail("it is a directory");
+  std::ifstream in(path, std::ios::binary | std::ios::ate);
+  if (!in) fail(std::strerror(errno));
+  std::streamoff size = in.tellg();
+  if (size < 0) fail("its size cannot be read");
+  std::string text(size_t(size), '\0');
+  in.seekg(0);
+  if (!in.read(text.data(), std::streamsize(size))) fail("the read stopped early");
+  return text;
 }
 
 }  // namespace entropic

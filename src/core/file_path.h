@@ -1,11 +1,23 @@
-// File names in scene files resolve against the main scene file's folder, as in pbrt-v4.
+// File names in scene files resolve against the main scene file's folder, as in pbrt-v4; input
+// files are read whole, with one message for each way that can fail.
 #pragma once
 
+#include <stdexcept>
 #include <string>
 
 namespace entropic {
 
 // `name` itself if it is absolute or the directory is empty, otherwise directory/name.
 std::string resolve_path(const std::string& search_directory, const std::string& name);
+
+// Why a file could not be read; what() is the reason alone ("No such file or directory", "it
+// is a directory", ...), for the caller to say which file it wanted and where.
+class FileReadError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// The whole contents of the file in one read (scene and mesh files run to gigabytes).
+std::string read_file(const std::string& path);
 
 }  // namespace entropic

@@ -3,11 +3,10 @@
 #include <cctype>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <memory>
-#include <sstream>
 
+#include "core/file_path.h"
 #include "mgf/mgf_lines.h"
 #include "mgf/mgf_numbers.h"
 #include "mgf/mgf_tessellate.h"
@@ -129,12 +128,14 @@ void Reader::run_file(const std::string& path, const FileLoc& requested_at) {
   if (ec) canonical = path;
   for (const auto& open : open_files_)
     if (open == canonical) throw_error(requested_at, "include cycle: '{}' is already being read", path);
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw_error(requested_at, "cannot open MGF file '{}'", path);
-  std::stringstream text;
-  text << in.rdbuf();
+  std::string text;
+  try {
+    text = read_file(path);
+  } catch (const FileReadError& e) {
+    throw_error(requested_at, "cannot read MGF file '{}': {}", path, e.what());
+  }
   MgfFile file{source_file(path, requested_at), fs::path(path).parent_path(),
-               split_mgf_lines(text.str())};
+               split_mgf_lines(text)};
   open_files_.push_back(canonical);
   run(file);
   open_files_.pop_back();

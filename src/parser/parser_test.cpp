@@ -402,7 +402,8 @@ TEST_F(ParserFiles, MissingIncludeFile) {
     FAIL();
   } catch (const SceneError& e) {
     EXPECT_EQ(e.what(),
-              main + ":2:3: error: cannot open scene file '" + path("nothere.pbrt") + "'");
+              main + ":2:3: error: cannot read scene file '" + path("nothere.pbrt") +
+                  "': No such file or directory");
   }
 }
 
@@ -413,7 +414,8 @@ TEST_F(ParserFiles, MissingMainFile) {
     FAIL();
   } catch (const SceneError& e) {
     EXPECT_EQ(e.what(),
-              "<command line>: error: cannot open scene file '" + path("none.pbrt") + "'");
+              "<command line>: error: cannot read scene file '" + path("none.pbrt") +
+                  "': No such file or directory");
   }
 }
 

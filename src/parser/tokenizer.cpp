@@ -2,8 +2,8 @@
 
 #include <cctype>
 #include <charconv>
-#include <filesystem>
-#include <fstream>
+
+#include "core/file_path.h"
 
 namespace entropic {
 
@@ -41,20 +41,18 @@ std::string describe(const Token& token) {
 }
 
 Tokenizer::Tokenizer(std::string text, std::shared_ptr<const SourceFile> file)
-    : text_(std::move(text)), file_(std::move(file)) {}
+    : text_(std::move(text)), file_(std::move(file)) {
+  // A UTF-8 byte-order mark, which some editors write, is not part of the scene; columns
+  // still count from the first character after it.
+  if (text_.starts_with("\xEF\xBB\xBF")) pos_ = 3;
+}
 
 Tokenizer Tokenizer::from_file(const std::string& path, const FileLoc& requested_at) {
-  std::ifstream in(path, std::ios::binary | std::ios::ate);
-  if (!in) throw_error(requested_at, "cannot open scene file '{}'", path);
-  // One read of the whole file: scene files with large meshes run to gigabytes.
-  std::streamoff size = in.tellg();
-  if (size < 0 || std::filesystem::is_directory(path))
-    throw_error(requested_at, "cannot read scene file '{}'", path);
-  std::string text(size_t(size), '\0');
-  in.seekg(0);
-  if (!in.read(text.data(), std::streamsize(size)))
-    throw_error(requested_at, "cannot read scene file '{}'", path);
-  return Tokenizer(std::move(text), source_file(path, requested_at));
+  try {
+    return Tokenizer(read_file(path), source_file(path, requested_at));
+  } catch (const FileReadError& e) {
+    throw_error(requested_at, "cannot read scene file '{}': {}", path, e.what());
+  }
 }
 
 Token Tokenizer::next() {

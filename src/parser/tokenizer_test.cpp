@@ -89,6 +89,16 @@ TEST(Tokenizer, LineCountingAcrossCommentsAndCrLf) {
   EXPECT_EQ(t.next().loc.to_string(), "t.pbrt:3:2");
 }
 
+TEST(Tokenizer, AByteOrderMarkIsSkipped) {
+  Tokenizer t = tokenize("\xEF\xBB\xBFWorldBegin");
+  Token first = t.next();
+  EXPECT_EQ(first.text, "WorldBegin");
+  EXPECT_EQ(first.loc.to_string(), "t.pbrt:1:1");
+  // Only at the start: elsewhere its first byte is still no part of the language.
+  EXPECT_EQ(error_of("Shape \xEF\xBB\xBF"),
+            "t.pbrt:1:7: error: unexpected character byte 0xef (is this a binary file?)");
+}
+
 TEST(Tokenizer, Errors) {
   EXPECT_EQ(error_of("Shape \"sphere"), "t.pbrt:1:7: error: unterminated string");
   EXPECT_EQ(error_of("Shape \"sph\nere\""), "t.pbrt:1:7: error: unterminated string");
@@ -106,7 +116,8 @@ TEST(Tokenizer, MissingFile) {
     Tokenizer::from_file("/nonexistent/x.pbrt", at);
     FAIL();
   } catch (const SceneError& e) {
-    EXPECT_STREQ(e.what(), "main.pbrt:4:2: error: cannot open scene file '/nonexistent/x.pbrt'");
+    EXPECT_STREQ(e.what(), "main.pbrt:4:2: error: cannot read scene file '/nonexistent/x.pbrt': "
+                 "No such file or directory");
   }
 }
 
@@ -116,7 +127,7 @@ TEST(Tokenizer, DirectoryIsNotAFile) {
     Tokenizer::from_file(dir, FileLoc{});
     FAIL();
   } catch (const SceneError& e) {
-    EXPECT_EQ(e.what(), "<command line>: error: cannot read scene file '" + dir + "'");
+    EXPECT_EQ(e.what(), "<command line>: error: cannot read scene file '" + dir + "': it is a directory");
   }
 }
 

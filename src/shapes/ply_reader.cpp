@@ -5,11 +5,13 @@
 #include <bit>
 #include <cctype>
 #include <charconv>
+#include <cmath>
 #include <cstdint>
 #include <cstring>
-#include <fstream>
 #include <optional>
 #include <sstream>
+
+#include "core/file_path.h"
 
 namespace entropic {
 
@@ -64,6 +66,27 @@ struct PlyHeader {
   throw PlyError(path + ": " + message);
 }
 
+// The fewest bytes one instance of `e` takes: a value and a separator per property in ASCII,
+// the fixed sizes (and list counts) in binary.
+size_t min_element_bytes(const PlyElement& e, PlyFormat format) {
+  size_t bytes = 0;
+  for (const PlyProperty& p : e.properties)
+    bytes += format == PlyFormat::Ascii ? 2 : type_size(p.is_list ? p.count_type : p.type);
+  return bytes;
+}
+
+// Counts are checked against the data before anything is allocated for them: a small file
+// claiming 10^9 vertices is an error, not gigabytes of zeros.
+void check_counts_fit(const std::string& path, const PlyHeader& header, size_t data_bytes) {
+  // The last ASCII value needs no separator after it.
+  double needed = header.format == PlyFormat::Ascii ? -1 : 0;
+  for (const PlyElement& e : header.elements)
+    needed += double(e.count) * double(min_element_bytes(e, header.format));
+  if (needed > double(data_bytes))
+    fail(path, fmt::format("the PLY header's element counts need at least {:.0f} bytes of data, "
+                           "but the file has {}", needed, data_bytes));
+}
+
 PlyHeader parse_header(const std::string& path, const std::string& data) {
   PlyHeader header;
   size_t pos = 0;
@@ -98,7 +121,7 @@ PlyHeader parse_header(const std::string& path, const std::string& data) {
       PlyElement e;
       long long count = -1;
       in >> e.name >> count;
-      if (e.name.empty() || count < 0) bad_line();
+      if (e.name.empty() || count < 0 || !(in >> std::ws).eof()) bad_line();
       e.count = size_t(count);
       header.elements.push_back(std::move(e));
     } else if (keyword == "property") {
@@ -127,6 +150,7 @@ PlyHeader parse_header(const std::string& path, const std::string& data) {
   }
   if (!has_format) fail(path, "PLY header has no format line");
   header.data_offset = pos;
+  check_counts_fit(path, header, data.size() - pos);
   return header;
 }
 
@@ -149,6 +173,7 @@ class AsciiSource {
     cur_ = next;
     return v;
   }
+  size_t remaining() const { return size_t(end_ - cur_); }
 
  private:
   const std::string& path_;
@@ -181,6 +206,7 @@ class BinarySource {
     }
     return 0;
   }
+  size_t remaining() const { return size_t(end_ - cur_); }
 
  private:
   template <typename T> static double as(const unsigned char* bytes) {
@@ -211,14 +237,25 @@ VertexRole vertex_role(const std::string& name) {
   return VertexRole::Ignored;
 }
 
+// A list's length: a whole number no larger than the bytes left, since every item takes at
+// least one (a NaN, infinite or huge count would otherwise be converted to an integer).
 template <typename Source>
-void skip_property(Source& src, const PlyProperty& p) {
+size_t read_list_length(Source& src, const PlyProperty& p, const std::string& path) {
+  double n = src.read(p.count_type);
+  if (!(n >= 0 && n <= double(src.remaining()) && n == std::floor(n)))
+    fail(path, fmt::format("PLY list '{}' has length {}, which is not a whole number within the "
+                           "{} bytes left in the file", p.name, n, src.remaining()));
+  return size_t(n);
+}
+
+template <typename Source>
+void skip_property(Source& src, const PlyProperty& p, const std::string& path) {
   if (!p.is_list) {
     src.read(p.type);
     return;
   }
-  double n = src.read(p.count_type);
-  for (long long i = 0; i < (long long)n; ++i) src.read(p.type);
+  size_t n = read_list_length(src, p, path);
+  for (size_t i = 0; i < n; ++i) src.read(p.type);
 }
 
 template <typename Source>
@@ -240,10 +277,13 @@ void read_vertices(Source& src, const PlyElement& e, const std::string& path, Pl
     float v[9] = {};
     for (size_t k = 0; k < roles.size(); ++k) {
       if (roles[k] == VertexRole::Ignored)
-        skip_property(src, e.properties[k]);
+        skip_property(src, e.properties[k], path);
       else
         v[int(roles[k])] = float(src.read(e.properties[k].type));
     }
+    for (float x : v)
+      if (!std::isfinite(x))
+        fail(path, fmt::format("PLY vertex {} has a value that is not a finite number", i));
     mesh->positions[i] = Point3(v[int(VertexRole::X)], v[int(VertexRole::Y)], v[int(VertexRole::Z)]);
     if (normals)
       mesh->normals[i] = Normal3(v[int(VertexRole::NX)], v[int(VertexRole::NY)], v[int(VertexRole::NZ)]);
@@ -265,17 +305,18 @@ void read_faces(Source& src, const PlyElement& e, const std::string& path, PlyMe
     for (size_t k = 0; k < e.properties.size(); ++k) {
       const PlyProperty& p = e.properties[k];
       if (int(k) != index_property) {
-        skip_property(src, p);
+        skip_property(src, p, path);
         continue;
       }
-      double n = src.read(p.count_type);
+      size_t n = read_list_length(src, p, path);
       if (n < 3) fail(path, fmt::format("PLY face {} has {} vertices; at least 3 are needed", f, n));
       polygon.clear();
-      for (long long i = 0; i < (long long)n; ++i) {
+      for (size_t i = 0; i < n; ++i) {
         double index = src.read(p.type);
-        if (index < 0 || index >= double(mesh->positions.size()))
-          fail(path, fmt::format("PLY face {} has vertex index {} out of range for {} vertices", f,
-                                 index, mesh->positions.size()));
+        // Written so that NaN fails too.
+        if (!(index >= 0 && index < double(mesh->positions.size()) && index == std::floor(index)))
+          fail(path, fmt::format("PLY face {} has vertex index {}, not one of the {} vertices' "
+                                 "indices", f, index, mesh->positions.size()));
         polygon.push_back(int(index));
       }
       // Triangles stay, quads become two triangles, larger polygons triangle fans.
@@ -296,9 +337,9 @@ PlyMesh read_body(Source& src, const PlyHeader& header, const std::string& path)
     } else if (e.name == "face") {
       if (!has_vertices) fail(path, "PLY face element comes before the vertex element");
       read_faces(src, e, path, &mesh);
-    } else {
+    } else if (!e.properties.empty()) {  // an element without properties has nothing to skip
       for (size_t i = 0; i < e.count; ++i)
-        for (const PlyProperty& p : e.properties) skip_property(src, p);
+        for (const PlyProperty& p : e.properties) skip_property(src, p, path);
     }
   }
   if (!has_vertices) fail(path, "PLY file has no vertex element");
@@ -308,9 +349,12 @@ PlyMesh read_body(Source& src, const PlyHeader& header, const std::string& path)
 }  // namespace
 
 PlyMesh read_ply(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) fail(path, "cannot open PLY file");
-  std::string data((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::string data;
+  try {
+    data = read_file(path);
+  } catch (const FileReadError& e) {
+    fail(path, fmt::format("cannot read PLY file: {}", e.what()));
+  }
   PlyHeader header = parse_header(path, data);
   if (header.format == PlyFormat::Ascii) {
     AsciiSource src(path, data, header.data_offset);

@@ -104,15 +104,19 @@ TEST(PlyReader, ReadsAsciiAndBothBinaryByteOrders) {
   expect_test_mesh(read_ply(be));
 }
 
-std::string ply_error(const std::string& name, const std::string& contents) {
-  std::string path = temp_path(name);
-  write_file(path, contents);
+std::string ply_error_for_path(const std::string& path) {
   try {
     read_ply(path);
   } catch (const PlyError& e) {
     return std::string(e.what()).substr(path.size());
   }
   return "no error";
+}
+
+std::string ply_error(const std::string& name, const std::string& contents) {
+  std::string path = temp_path(name);
+  write_file(path, contents);
+  return ply_error_for_path(path);
 }
 
 TEST(PlyReader, ErrorsNameTheFileAndTheProblem) {
@@ -123,7 +127,7 @@ TEST(PlyReader, ErrorsNameTheFileAndTheProblem) {
   std::string bad_index = ascii_ply();
   bad_index.replace(bad_index.find("7 3 0 4 1"), 9, "7 3 0 9 1");
   EXPECT_EQ(ply_error("index.ply", bad_index),
-            ": PLY face 1 has vertex index 9 out of range for 5 vertices");
+            ": PLY face 1 has vertex index 9, not one of the 5 vertices' indices");
   EXPECT_EQ(ply_error("format.ply", "ply\nformat binary 1.0\nend_header\n"),
             ": unknown PLY format 'binary'");
   EXPECT_EQ(ply_error("prop.ply", "ply\nformat ascii 1.0\nelement vertex 1\nproperty fixed x\nend_header\n"),
@@ -134,6 +138,64 @@ TEST(PlyReader, ErrorsNameTheFileAndTheProblem) {
                                     "property float y\nproperty float z\nend_header\n1 2 abc\n"),
             ": bad number 'abc' in PLY data");
   EXPECT_THROW(read_ply(temp_path("missing.ply")), PlyError);
+}
+
+// The reproducers that fuzzing found (issue 12): each was a crash, undefined behaviour, an
+// allocation of gigabytes or an endless loop before it became an error.
+const char* kTriangleHeader =
+    "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+    "property float z\nelement face 1\nproperty list uchar {} vertex_indices\nend_header\n"
+    "0 0 0\n1 0 0\n0 1 0\n";
+
+TEST(PlyReader, HostileNumbersAreErrors) {
+  std::string header = fmt::format(fmt::runtime(kTriangleHeader), "int");
+  std::string float_header = fmt::format(fmt::runtime(kTriangleHeader), "float");
+  EXPECT_EQ(ply_error("nan_index.ply", header + "3 0 1 nan\n"),
+            ": PLY face 0 has vertex index nan, not one of the 3 vertices' indices");
+  EXPECT_EQ(ply_error("float_index.ply", float_header + "3 0 1 1.5\n"),
+            ": PLY face 0 has vertex index 1.5, not one of the 3 vertices' indices");
+  EXPECT_EQ(ply_error("nan_count.ply", header + "nan 0 1 2\n"),
+            ": PLY list 'vertex_indices' has length nan, which is not a whole number within the "
+            "7 bytes left in the file");
+  EXPECT_EQ(ply_error("inf_count.ply", header + "inf 0 1 2\n"),
+            ": PLY list 'vertex_indices' has length inf, which is not a whole number within the "
+            "7 bytes left in the file");
+  EXPECT_EQ(ply_error("huge_count.ply", header + "1.8e28 0 1 2\n"),
+            ": PLY list 'vertex_indices' has length 1.8e+28, which is not a whole number within "
+            "the 7 bytes left in the file");
+  std::string nan_vertex = header + "3 0 1 2\n";
+  nan_vertex.replace(nan_vertex.find("1 0 0"), 5, "1 nan 0");
+  EXPECT_EQ(ply_error("nan_vertex.ply", nan_vertex),
+            ": PLY vertex 1 has a value that is not a finite number");
+}
+
+TEST(PlyReader, HeaderCountsAreCheckedAgainstTheFileSize) {
+  // 10^8 vertices of three floats need at least 6e8 bytes in ASCII, 1.2e9 in binary.
+  EXPECT_EQ(ply_error("many.ply", "ply\nformat ascii 1.0\nelement vertex 100000000\n"
+                                  "property float x\nproperty float y\nproperty float z\n"
+                                  "end_header\n0 0 0\n"),
+            ": the PLY header's element counts need at least 599999999 bytes of data, but the "
+            "file has 6");
+  EXPECT_EQ(ply_error("many_binary.ply",
+                      "ply\nformat binary_little_endian 1.0\nelement vertex 4000000000\n"
+                      "property float x\nproperty float y\nproperty float z\nend_header\n"),
+            ": the PLY header's element counts need at least 48000000000 bytes of data, but the "
+            "file has 0");
+  // Property-less elements take no bytes whatever their count, and are passed over at once.
+  std::string empty_elements = fmt::format(fmt::runtime(kTriangleHeader), "int");
+  empty_elements.insert(empty_elements.find("end_header"),
+                        "element nothing 9000000000000000000\n");
+  PlyMesh mesh = [&] {
+    write_file(temp_path("empty_elements.ply"), empty_elements + "3 0 1 2\n");
+    return read_ply(temp_path("empty_elements.ply"));
+  }();
+  EXPECT_EQ(mesh.indices.size(), 3u);
+}
+
+TEST(PlyReader, ADirectoryIsAnErrorThatSaysSo) {
+  std::filesystem::create_directories(temp_path("folder.ply"));
+  EXPECT_EQ(ply_error_for_path(temp_path("folder.ply")),
+            ": cannot read PLY file: it is a directory");
 }
 
 TEST(PlyMeshShape, ResolvesAgainstTheSceneFolderAndReportsAtTheFilename) {
@@ -148,7 +210,8 @@ TEST(PlyMeshShape, ResolvesAgainstTheSceneFolderAndReportsAtTheFilename) {
   std::string message = test::scene_error([&] {
     test::make_shape("plymesh", {string_param("filename", "absent.ply", 5)}, ctx);
   });
-  EXPECT_EQ(message, "s.pbrt:5:5: error: " + temp_path("absent.ply") + ": cannot open PLY file");
+  EXPECT_EQ(message, "s.pbrt:5:5: error: " + temp_path("absent.ply") +
+                         ": cannot read PLY file: No such file or directory");
 }
 
 }  // namespace
