@@ -203,6 +203,14 @@ TEST(RgbFilm, CropWindowRoundsPixelEdgesUp) {
   EXPECT_EQ(crop(5, 3, {0.3, 0.7, 0, 0.5}), (Bounds2i{{2, 0}, {4, 2}}));
 }
 
+TEST(RgbFilm, AFilmBeyondMemoryIsAnErrorThatNamesTheEstimate) {
+  // 10^6 x 10^6 pixels at 64 bytes each are 64 TB (59,605 GiB), more than any test machine.
+  std::string message = rgb_error({param(ParamType::Integer, "xresolution", {1e6}, 2),
+                                   param(ParamType::Integer, "yresolution", {1e6}, 3)});
+  EXPECT_EQ(message.rfind("s.pbrt:1:1: error: a 1000000x1000000 film would need about 59604.6 "
+                          "GiB, more than this machine's ", 0), 0u) << message;
+}
+
 TEST(RgbFilm, PixelBoundsIsoAndClamp) {
   auto film = make_rgb({param(ParamType::Integer, "xresolution", {5}, 2),
                         param(ParamType::Integer, "yresolution", {5}, 3),

@@ -8,6 +8,7 @@
 
 #include <cmath>
 
+#include "core/memory.h"
 #include "film/film.h"
 
 namespace entropic {
@@ -55,6 +56,12 @@ std::shared_ptr<Film> create_rgb_film(const ParamDict& params, const FilmContext
   s.full_resolution = {read_resolution(params, "xresolution", 1280),
                        read_resolution(params, "yresolution", 720)};
   s.pixel_bounds = Bounds2i{{0, 0}, s.full_resolution};
+
+  // The film's accumulators, the output image and its encoded copy: about 64 bytes a pixel.
+  constexpr double kBytesPerPixel = 64;
+  if (auto shortfall = memory_shortfall(kBytesPerPixel * double(s.pixel_bounds.area())))
+    throw_error(params.loc(), "a {}x{} film would need {}", s.full_resolution.x,
+                s.full_resolution.y, *shortfall);
 
   s.filename = params.get_string("filename", "pbrt.exr");
   if (s.filename.empty()) throw_error(params.find("filename")->loc, "filename must not be empty");

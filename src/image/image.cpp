@@ -10,6 +10,8 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "core/memory.h"
+
 namespace entropic {
 
 Image::Image(int width, int height, std::vector<std::string> channels)
@@ -90,6 +92,15 @@ Image read_image(const std::string& path) {
   auto in = OIIO::ImageInput::open(path);
   if (!in) throw_io_error("read", path, OIIO::geterror());
   const OIIO::ImageSpec& spec = in->spec();
+  if (spec.width < 1 || spec.height < 1 || spec.nchannels < 1)
+    throw_io_error("read", path, fmt::format("its header gives {}x{} pixels of {} channels",
+                                             spec.width, spec.height, spec.nchannels));
+  // Floats for the image and 16-bit integers while reading: checked before allocating, since a
+  // header of a few bytes can claim any size.
+  double bytes = 6.0 * double(spec.width) * double(spec.height) * double(spec.nchannels);
+  if (auto shortfall = memory_shortfall(bytes))
+    throw_io_error("read", path, fmt::format("its {}x{} pixels of {} channels would need {}",
+                                             spec.width, spec.height, spec.nchannels, *shortfall));
   std::vector<std::string> names = spec.channelnames;
   names.resize(size_t(spec.nchannels));
   for (int c = 0; c < spec.nchannels; ++c)

@@ -159,5 +159,41 @@ TEST_F(ImageFiles, UnreadableFileThrows) {
   }
 }
 
+// A 65-byte PNG whose header claims 100000 x 100000 RGB pixels (a fuzzing reproducer): an
+// error that names the size, before 60 GB are allocated.
+std::string png_claiming(uint32_t width, uint32_t height) {
+  auto be32 = [](uint32_t v) {
+    return std::string{char(v >> 24), char(v >> 16), char(v >> 8), char(v)};
+  };
+  // The chunk CRC covers the type and the data (PNG spec, section 5.3).
+  auto chunk = [&](const std::string& type, const std::string& data) {
+    uint32_t crc = 0xffffffffu;
+    for (unsigned char c : type + data) {
+      crc ^= c;
+      for (int k = 0; k < 8; ++k) crc = crc & 1 ? 0xedb88320u ^ (crc >> 1) : crc >> 1;
+    }
+    return be32(uint32_t(data.size())) + type + data + be32(~crc);
+  };
+  std::string ihdr = be32(width) + be32(height) + std::string{8, 2, 0, 0, 0};  // 8-bit RGB
+  // libpng reads the header up to the first IDAT; its (empty zlib) data is never reached.
+  return std::string("\x89PNG\r\n\x1a\n", 8) + chunk("IHDR", ihdr) +
+         chunk("IDAT", std::string("\x78\x9c\x03\x00\x00\x00\x00\x01", 8)) + chunk("IEND", "");
+}
+
+TEST_F(ImageFiles, AHeaderClaimingMoreThanMemoryIsAnError) {
+  std::string file = path("huge.png");
+  std::ofstream(file, std::ios::binary) << png_claiming(100000, 100000);
+  try {
+    read_image(file);
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    // 10^10 pixels x 3 channels x 6 bytes = 1.8e11 bytes = 167.6 GiB.
+    EXPECT_EQ(std::string(e.what()).rfind("cannot read image '" + file + "': its 100000x100000 "
+                                          "pixels of 3 channels would need about 167.6 GiB, more "
+                                          "than this machine's ", 0), 0u)
+        << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace entropic

@@ -5,10 +5,10 @@
 // diffuse radiosity: radiosity models no glossy or specular transport (patches.h says how
 // other materials become diffuse).
 #include <sys/resource.h>
-#include <unistd.h>
 
 #include <fmt/format.h>
 
+#include "core/memory.h"
 #include "core/rng.h"
 #include "core/sampling.h"
 #include "integrators/ray_integrator.h"
@@ -118,12 +118,11 @@ class RadiosityIntegrator final : public RayIntegrator {
     constexpr double kHitBytes = 96, kElementBytes = sizeof(Element) + 4 * sizeof(RGB);
     double elements = std::max<double>(double(settings_.solve.target_elements), 2.0 * patches);
     double bytes = double(settings_.solve.rays) * kHitBytes + elements * kElementBytes;
-    double available = double(sysconf(_SC_PHYS_PAGES)) * double(sysconf(_SC_PAGE_SIZE));
-    if (available > 0 && bytes > 0.8 * available)
+    if (auto shortfall = memory_shortfall(bytes))
       throw_error(settings_.loc,
-                  "radiosity: {} rays and {} elements would need about {:.1f} GiB, more than "
-                  "this machine's {:.1f} GiB allow; lower \"rays\" or \"targetelements\"",
-                  settings_.solve.rays, elements, bytes / (1 << 30), available / (1 << 30));
+                  "radiosity: {} rays and {} elements would need {}; lower \"rays\" or "
+                  "\"targetelements\"",
+                  settings_.solve.rays, elements, *shortfall);
   }
 
   // One bounce from the solution: direct light by light sampling (as the path tracer's
