@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <memory>
 #include <string>
 
@@ -78,11 +79,20 @@ CLI::App* add_diff_command(CLI::App& app, std::function<int()>& run) {
   diff->add_flag("--linear", o->linear_heatmap,
                  "heat map of the linear relative squared error (I-R)^2/(R^2+0.01) instead of "
                  "the 8-bit RMSE; the printed metrics are the same");
+  // CLI11's number checks let NaN through (every comparison with it is false).
+  const CLI::Validator not_nan(
+      [](std::string& text) {
+        return std::isnan(std::strtod(text.c_str(), nullptr)) ? "NaN is not a number here"
+                                                               : std::string();
+      },
+      "", "not NaN");
   CLI::Option* threshold =
-      diff->add_option("--threshold", o->threshold, "exit with status 1 when PSNRp (dB) is lower");
+      diff->add_option("--threshold", o->threshold,
+                       "exit with status 1 when PSNRp (dB) is lower (inf: identical images)")
+          ->check(not_nan);
   diff->add_option("--clamp-sigma", o->clamp_sigma,
                    "heat map colour scale ends at mean + K sigma of the errors")
-      ->check(CLI::NonNegativeNumber)
+      ->check(CLI::NonNegativeNumber & not_nan)
       ->capture_default_str();
   diff->add_flag("--json", o->json, "print the results as one JSON object");
   run = [o, threshold] {

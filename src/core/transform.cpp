@@ -131,6 +131,13 @@ Transform Transform::orthographic(float n, float f) {
   return Transform::scale(1, 1, 1 / (f - n)) * Transform::translate({0, 0, -n});
 }
 
+bool Matrix4::is_finite() const {
+  for (const auto& row : m)
+    for (float v : row)
+      if (!std::isfinite(v)) return false;
+  return true;
+}
+
 bool Transform::swaps_handedness() const {
   const auto& a = m_.m;
   float det = a[0][0] * (a[1][1] * a[2][2] - a[1][2] * a[2][1]) -

@@ -18,6 +18,7 @@ struct Matrix4 {
   std::optional<Matrix4> inverse() const;
   bool operator==(const Matrix4&) const = default;
   bool is_identity() const { return *this == identity(); }
+  bool is_finite() const;
 };
 
 class Transform {

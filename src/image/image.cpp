@@ -88,6 +88,18 @@ const std::array<float, 65536>& srgb_decode_table16() {
 
 }  // namespace
 
+void warn_non_finite_texels(Image& image, const std::string& path, const FileLoc& requested_at) {
+  size_t count = 0;
+  for (float& v : image.data())
+    if (!std::isfinite(v)) {
+      v = 0;
+      ++count;
+    }
+  if (count > 0)
+    warn(requested_at, "image '{}' has {} NaN or infinite values (of {}); they are taken as 0",
+         path, count, image.data().size());
+}
+
 Image read_image(const std::string& path) {
   auto in = OIIO::ImageInput::open(path);
   if (!in) throw_io_error("read", path, OIIO::geterror());

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "core/error.h"
 #include "core/rgb.h"
 
 namespace entropic {
@@ -37,6 +38,10 @@ class Image {
   std::vector<std::string> channels_;
   std::vector<float> data_;
 };
+
+// Sets every NaN or infinite value of a texture or environment map to 0, which would otherwise
+// turn whole paths into NaN, with one warning at `requested_at` that gives their number.
+void warn_non_finite_texels(Image& image, const std::string& path, const FileLoc& requested_at);
 
 // sRGB transfer function (IEC 61966-2-1) between linear values and display-encoded [0,1].
 float srgb_encode(float linear);

@@ -16,6 +16,7 @@ std::shared_ptr<Light> create_image_light(const ParamDict& params, const LightCo
   } catch (const std::runtime_error& e) {
     throw_error(loc, "{}", e.what());
   }
+  warn_non_finite_texels(image, filename, loc);
   auto mapping = environment_mapping(image.width(), image.height());
   if (!mapping)
     throw_error(loc,

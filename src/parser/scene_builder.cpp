@@ -127,12 +127,14 @@ void SceneBuilder::transform_times(double start, double end, FileLoc loc) {
 }
 
 void SceneBuilder::color_space(const std::string& name, FileLoc loc) {
-  // pbrt-v4 scopes ColorSpace to the graphics state; entropic renders one colour space.
-  if (color_space_loc_.file && name != scene_.color_space)
-    warn(loc, "entropic uses one colour space for the whole scene: '{}' replaces '{}' (set at {})",
-         name, scene_.color_space, color_space_loc_.to_string());
-  scene_.color_space = name;
-  color_space_loc_ = loc;
+  // entropic renders linear sRGB: a scene written for another of pbrt-v4's rendering spaces
+  // would come out with other colours, so it is an error rather than a silent srgb.
+  if (name == "srgb") return;
+  if (name == "rec2020" || name == "aces2065-1" || name == "dci-p3")
+    throw_error(loc, "ColorSpace '{}' is not supported: entropic renders in linear sRGB "
+                     "(\"srgb\") only", name);
+  throw_error(loc, "unknown ColorSpace '{}'; pbrt-v4's are srgb, rec2020, aces2065-1 and dci-p3 "
+                   "(entropic renders srgb only)", name);
 }
 
 void SceneBuilder::option(Parameter option, FileLoc) { scene_.options.set(std::move(option)); }
@@ -160,6 +162,17 @@ void SceneBuilder::set_ctm(const Transform& ctm, const FileLoc& loc) {
     warned_end_time_ = true;
     return;
   }
+  // A singular matrix that flattens is accepted, as in pbrt-v4; one that overflows, or that
+  // collapses everything to a point, can only give NaN geometry.
+  const auto& a = ctm.matrix().m;
+  bool collapses = true;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) collapses = collapses && a[i][j] == 0;
+  if (!ctm.matrix().is_finite())
+    throw_error(loc, "this transformation makes the current transformation matrix overflow "
+                     "the float range");
+  if (collapses)
+    throw_error(loc, "this transformation collapses everything to one point (a zero scale)");
   state_.ctm = ctm;
 }
 

@@ -106,7 +106,6 @@ class SceneBuilder : public ParserTarget {
   InstanceDefinition* open_instance_ = nullptr;           // between ObjectBegin and ObjectEnd
   std::set<std::pair<bool, std::string>> texture_names_;  // (is_float, name)
   std::map<std::string, FileLoc> media_;
-  FileLoc color_space_loc_;
   bool warned_end_time_ = false;
 };
 

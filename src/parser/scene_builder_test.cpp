@@ -41,7 +41,7 @@ TEST(SceneBuilder, OptionsAreStored) {
       "PixelFilter \"gaussian\"\n"
       "Accelerator \"bvh\"\n"
       "TransformTimes 0.25 0.75\n"
-      "ColorSpace \"rec2020\"\n"
+      "ColorSpace \"srgb\"\n"
       "Option \"bool disablepixeljitter\" true\n"
       "Option \"bool disablepixeljitter\" false\n"
       "WorldBegin\n",
@@ -59,7 +59,6 @@ TEST(SceneBuilder, OptionsAreStored) {
   EXPECT_EQ(s.accelerator.name, "bvh");
   EXPECT_DOUBLE_EQ(s.transform_start_time, 0.25);
   EXPECT_DOUBLE_EQ(s.transform_end_time, 0.75);
-  EXPECT_EQ(s.color_space, "rec2020");
   EXPECT_FALSE(s.options.get_bool("disablepixeljitter", true));  // the later Option wins
   EXPECT_EQ(s.options.parameters().size(), 1u);
   EXPECT_EQ(s.search_directory, "scenes");
@@ -69,7 +68,6 @@ TEST(SceneBuilder, OptionsAreStored) {
 TEST(SceneBuilder, DefaultsWithoutDirectives) {
   SceneDescription s = build("WorldBegin\n");
   EXPECT_EQ(s.camera.name, "");
-  EXPECT_EQ(s.color_space, "srgb");
   EXPECT_EQ(s.search_directory, "");
   EXPECT_TRUE(s.shapes.empty());
 }
@@ -345,14 +343,23 @@ TEST(SceneBuilder, MediaAreParsedAndIgnoredWithAWarning) {
   testing::internal::GetCapturedStderr();
 }
 
-TEST(SceneBuilder, ChangingTheColorSpaceWarns) {
-  testing::internal::CaptureStderr();
-  SceneDescription s =
-      build("ColorSpace \"srgb\"\nColorSpace \"srgb\"\nColorSpace \"rec2020\"\n", "colour.pbrt");
-  EXPECT_EQ(testing::internal::GetCapturedStderr(),
-            "colour.pbrt:3:1: warning: entropic uses one colour space for the whole scene: "
-            "'rec2020' replaces 'srgb' (set at colour.pbrt:2:1)\n");
-  EXPECT_EQ(s.color_space, "rec2020");
+TEST(SceneBuilder, OverflowingAndCollapsingTransformationsAreErrors) {
+  EXPECT_EQ(error_of("Scale 0 0 0\n"), "t.pbrt:1:1: error: this transformation collapses "
+                                        "everything to one point (a zero scale)");
+  EXPECT_EQ(error_of("Scale 1 1 1\n Scale 1e30 1 1\n Scale 1e30 1 1\n"),
+            "t.pbrt:3:2: error: this transformation makes the current transformation matrix "
+            "overflow the float range");
+  EXPECT_NO_THROW(build("Scale 1e-3 1e3 -1\nScale 1 1 0\n"));  // flattening stays allowed
+}
+
+TEST(SceneBuilder, OnlyTheSrgbColorSpaceIsAccepted) {
+  EXPECT_NO_THROW(build("ColorSpace \"srgb\"\nColorSpace \"srgb\"\n", "colour.pbrt"));
+  EXPECT_EQ(error_of("ColorSpace \"srgb\"\n  ColorSpace \"rec2020\"\n"),
+            "t.pbrt:2:3: error: ColorSpace 'rec2020' is not supported: entropic renders in linear "
+            "sRGB (\"srgb\") only");
+  EXPECT_EQ(error_of("ColorSpace \"bogus\"\n"),
+            "t.pbrt:1:1: error: unknown ColorSpace 'bogus'; pbrt-v4's are srgb, rec2020, "
+            "aces2065-1 and dci-p3 (entropic renders srgb only)");
 }
 
 // ---- Instances ---------------------------------------------------------------------------

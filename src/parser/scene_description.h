@@ -65,7 +65,6 @@ struct InstanceUse {
 struct SceneDescription {
   CameraEntity camera;
   SceneEntity film, sampler, filter, integrator, accelerator;
-  std::string color_space = "srgb";
   std::string search_directory;  // folder of the main scene file
   ParamDict options;             // Option directives ("bool disablepixeljitter" ...)
   // entropic's --diffuse-only: every material becomes Lambertian with its albedo (the scene as

@@ -57,26 +57,28 @@ void reencode(Image& image, const FileDecoding& decoding, ImageEncoding encoding
   }
 }
 
-Image load(const std::string& path, ImageEncoding encoding) {
+Image load(const std::string& path, ImageEncoding encoding, const FileLoc& requested_at) {
   Image image = read_image(path);
   if (encoding.kind != ImageEncoding::Kind::SRGB) {
     FileDecoding decoding = file_decoding(path);
     if (decoding.integer) reencode(image, decoding, encoding);
   }
+  warn_non_finite_texels(image, path, requested_at);
   return image;
 }
 
 }  // namespace
 
 std::shared_ptr<const Image> cached_texture_image(const std::string& path,
-                                                  ImageEncoding encoding) {
+                                                  ImageEncoding encoding,
+                                                  const FileLoc& requested_at) {
   using Key = std::tuple<std::string, ImageEncoding::Kind, float>;
   static std::mutex mutex;
   static std::map<Key, std::weak_ptr<const Image>> cache;
   Key key{path, encoding.kind, encoding.gamma};
   std::lock_guard lock(mutex);
   if (auto image = cache[key].lock()) return image;
-  auto image = std::make_shared<const Image>(load(path, encoding));
+  auto image = std::make_shared<const Image>(load(path, encoding, requested_at));
   cache[key] = image;
   return image;
 }

@@ -22,8 +22,10 @@ struct ImageEncoding {
 std::optional<ImageEncoding> parse_image_encoding(const std::string& text);
 
 // The image at `path` decoded with `encoding`. Images stay cached while a texture holds them.
-// Throws std::runtime_error if the file cannot be read.
+// Throws std::runtime_error if the file cannot be read. NaN and infinite texels become 0,
+// with a warning at `requested_at` when the file is first read.
 std::shared_ptr<const Image> cached_texture_image(const std::string& path,
-                                                  ImageEncoding encoding);
+                                                  ImageEncoding encoding,
+                                                  const FileLoc& requested_at);
 
 }  // namespace entropic

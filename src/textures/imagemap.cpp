@@ -146,7 +146,8 @@ const Registrar kRegistrar(
       TextureMapping2D mapping = TextureMapping2D::from_params(params, ctx);
       std::shared_ptr<const Image> image;
       try {
-        image = cached_texture_image(resolve_path(ctx.search_directory, filename), *encoding);
+        image = cached_texture_image(resolve_path(ctx.search_directory, filename), *encoding,
+                                     file_param.loc);
       } catch (const std::runtime_error& e) {
         throw_error(file_param.loc, "{}", e.what());
       }

@@ -97,9 +97,9 @@ TEST_F(ImageMap, EncodingsOfIntegerFiles) {
 
 TEST_F(ImageMap, ImagesAreSharedPerFileAndEncoding) {
   std::string path = (dir_ / "grey.png").string();
-  auto a = cached_texture_image(path, {});
-  EXPECT_EQ(a, cached_texture_image(path, {}));
-  EXPECT_NE(a, cached_texture_image(path, *parse_image_encoding("linear")));
+  auto a = cached_texture_image(path, {}, FileLoc{});
+  EXPECT_EQ(a, cached_texture_image(path, {}, FileLoc{}));
+  EXPECT_NE(a, cached_texture_image(path, *parse_image_encoding("linear"), FileLoc{}));
   EXPECT_FALSE(parse_image_encoding("gamma"));
   EXPECT_FALSE(parse_image_encoding("gamma -1"));
   EXPECT_FALSE(parse_image_encoding("srgb"));
