@@ -17,6 +17,12 @@ void add_import_options(CLI::App* command, ImportOptions& options) {
                       "MGF scenes: the camera's field of view in degrees (default 45)");
   command->add_option("--mgf-divisions", options.curve_divisions,
                       "MGF scenes: facets per quarter circle of curved primitives (default 5)");
+  command->add_flag("--mgf-strict", options.strict,
+                    "MGF scenes: unknown entities and impossible colours are errors (default: "
+                    "a warning, as the reference parser and RenderPark)");
+  command->add_flag("--onesided", options.onesided,
+                    "MGF scenes: every surface is invisible from its back, as in RenderPark, so "
+                    "that a camera outside a room sees in through its walls");
 }
 
 }  // namespace entropic

@@ -1,6 +1,7 @@
 // The command-line options for scenes whose importer makes the camera or tessellates curves
-// (`entropic render scene.mgf`, `entropic convert scene.mgf`): --lookat, --fov and
-// --mgf-divisions. They reach the importer through the parser (parser/scene_importer.h).
+// (`entropic render scene.mgf`, `entropic convert scene.mgf`): --lookat, --fov,
+// --mgf-divisions, --mgf-strict and --onesided. They reach the importer through the parser
+// (parser/scene_importer.h).
 #pragma once
 
 #include <CLI/CLI.hpp>

@@ -62,6 +62,7 @@ void import_mgf(const std::string& path, ParserTarget& target, const FileLoc& lo
                 const ImportOptions& options) {
   MgfOptions mgf;
   if (options.curve_divisions) mgf.divisions = *options.curve_divisions;
+  mgf.strict = options.strict;
   MgfScene scene = read_mgf_file(path, loc, mgf);
   if (loc.line == 0 && !loc.file) {  // the main file: it needs a camera and a world
     FileLoc at{source_file(path), 0, 0};

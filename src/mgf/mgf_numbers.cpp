@@ -1,7 +1,9 @@
 #include "mgf/mgf_numbers.h"
 
 #include <cctype>
+#include <cerrno>
 #include <cstdlib>
+#include <limits>
 
 namespace entropic {
 
@@ -35,10 +37,15 @@ double parse_mgf_real(const std::string& word, const char* what, const FileLoc& 
 
 int parse_mgf_integer(const std::string& word, const char* what, const FileLoc& loc) {
   size_t i = (!word.empty() && (word[0] == '+' || word[0] == '-')) ? 1 : 0;
-  bool ok = i < word.size() && word.size() - i < 10;
+  bool ok = i < word.size();
   for (size_t k = i; k < word.size() && ok; ++k) ok = std::isdigit((unsigned char)word[k]);
   if (!ok) throw_error(loc, "'{}': '{}' is not an integer", what, word);
-  return std::atoi(word.c_str());
+  constexpr long long limit = std::numeric_limits<int>::max();
+  errno = 0;
+  long long v = std::strtoll(word.c_str(), nullptr, 10);
+  if (errno == ERANGE || v > limit || v < -limit)
+    throw_error(loc, "'{}': {} is outside the integer range -{} to {}", what, word, limit, limit);
+  return int(v);
 }
 
 }  // namespace entropic

@@ -38,6 +38,7 @@ struct Context {
   std::map<std::string, T> named;
   T scratch;
   T* current = &scratch;
+  std::string current_name;  // empty for the scratch instance
 };
 
 // One open MGF file: its lines, and its name with where it was included from.
@@ -64,7 +65,8 @@ class Reader {
 
   void run_file(const std::string& path, const FileLoc& requested_at);
   void run_text(const std::string& text, const std::string& filename);
-  MgfScene take() { return std::move(scene_); }
+  // The scene, after the one warning about unknown entities.
+  MgfScene take();
 
  private:
   void run(const MgfFile& file);
@@ -73,6 +75,11 @@ class Reader {
   size_t entity(const MgfFile& file, size_t index, size_t end);
 
   FileLoc loc(const MgfFile& f, const MgfLine& l) const { return FileLoc{f.source, l.number, 0}; }
+  // A file name in `f` (an `i` or `ies` argument): relative names are in f's folder.
+  static std::string relative_to(const MgfFile& f, const std::string& name) {
+    fs::path p(name);
+    return (p.is_absolute() ? p : f.directory / p).lexically_normal().string();
+  }
   static void count(const MgfLine& l, size_t min, size_t max, const FileLoc& at);
   double real(const MgfLine& l, size_t i, const FileLoc& at) const {
     return parse_mgf_real(l.words[i], l.words[0].c_str(), at);
@@ -106,7 +113,18 @@ class Reader {
   std::vector<fs::path> open_files_;
   std::map<std::pair<int, bool>, size_t> mesh_of_;  // (material, smooth) -> mesh
   int last_material_ = -1;
+  size_t unknown_entities_ = 0;  // lines ignored, the first of them at first_unknown_
+  FileLoc first_unknown_;
+  std::string first_unknown_word_;
 };
+
+MgfScene Reader::take() {
+  if (unknown_entities_ > 0)
+    warn(first_unknown_, "unknown MGF entity '{}' ignored; {} line{} with unknown entities in "
+                         "all (--mgf-strict makes them errors)",
+         first_unknown_word_, unknown_entities_, unknown_entities_ == 1 ? "" : "s");
+  return std::move(scene_);
+}
 
 void Reader::count(const MgfLine& l, size_t min, size_t max, const FileLoc& at) {
   size_t n = l.words.size() - 1;
@@ -146,12 +164,18 @@ void Reader::run_text(const std::string& text, const std::string& filename) {
 }
 
 void Reader::run(const MgfFile& file) {
-  size_t depth = transforms_.size();
+  size_t depth = transforms_.size(), objects = objects_.size();
   run_lines(file, 0, file.lines.size());
+  FileLoc end{file.source, file.lines.empty() ? 0 : file.lines.back().number, 0};
   if (transforms_.size() != depth)
-    throw_error(FileLoc{file.source, file.lines.empty() ? 0 : file.lines.back().number, 0},
-                "'xf' not ended: the file ends with {} transform(s) open",
+    throw_error(end, "'xf' not ended: the file ends with {} transform(s) open",
                 transforms_.size() - depth);
+  // Objects only name geometry, so an open one loses nothing: the reference parser accepts
+  // it, but a missing 'o' usually means a missing line.
+  if (objects_.size() > objects) {
+    warn(end, "'o' not ended: the file ends with object '{}' open", objects_.back());
+    objects_.resize(objects);
+  }
 }
 
 void Reader::run_lines(const MgfFile& file, size_t begin, size_t end) {
@@ -172,6 +196,7 @@ void Reader::context(Context<T>& c, const MgfLine& l, const FileLoc& at, const c
   if (w.size() == 1) {
     c.scratch = T{};
     c.current = &c.scratch;
+    c.current_name.clear();
     return;
   }
   if (!valid_name(w[1])) throw_error(at, "'{}': illegal name '{}'", w[0], w[1]);
@@ -179,6 +204,7 @@ void Reader::context(Context<T>& c, const MgfLine& l, const FileLoc& at, const c
     auto it = c.named.find(w[1]);
     if (it == c.named.end()) throw_error(at, "undefined {} '{}'", kind, w[1]);
     c.current = &it->second;
+    c.current_name = w[1];
     return;
   }
   if (w[2] != "=") throw_error(at, "'{}': expected '=' after the name, found '{}'", w[0], w[2]);
@@ -191,6 +217,7 @@ void Reader::context(Context<T>& c, const MgfLine& l, const FileLoc& at, const c
   T& slot = c.named[w[1]];
   slot = value;
   c.current = &slot;
+  c.current_name = w[1];
 }
 
 size_t Reader::entity(const MgfFile& file, size_t index, size_t end) {
@@ -224,7 +251,9 @@ size_t Reader::entity(const MgfFile& file, size_t index, size_t end) {
     size_t first = 2;
     if (l.words.size() > 3 && l.words[2] == "-m") real(l, 3, at), first = 4;
     parse_mgf_transform(std::span(l.words).subspan(first), at);
-    warn(at, "'ies': IES luminaire '{}' is read but not rendered", l.words[1]);
+    if (!fs::is_regular_file(relative_to(file, l.words[1])))
+      throw_error(at, "'ies': cannot open IES file '{}'", relative_to(file, l.words[1]));
+    warn(at, "'ies': IES luminaire '{}' is not rendered", l.words[1]);
   } else if (k == "c") {
     context(colors_, l, at, "colour");
   } else if (k == "m") {
@@ -250,8 +279,11 @@ size_t Reader::entity(const MgfFile& file, size_t index, size_t end) {
   } else if (k == "sph" || k == "cyl" || k == "cone" || k == "prism" || k == "ring" ||
              k == "torus") {
     primitive(l, at);
-  } else {
+  } else if (options_.strict) {
     throw_error(at, "unknown MGF entity '{}'", k);
+  } else if (unknown_entities_++ == 0) {
+    first_unknown_ = at;
+    first_unknown_word_ = k;
   }
   return index;
 }
@@ -262,9 +294,8 @@ void Reader::xf_block(const MgfFile& file, size_t index, size_t end, size_t* las
   const MgfLine& l = file.lines[index];
   FileLoc at = loc(file, l);
   MgfTransformSpec spec = parse_mgf_transform(std::span(l.words).subspan(1), at);
-  std::vector<int> sizes = spec.array_sizes();
-  if (sizes.empty()) {
-    transforms_.push_back(transforms_.back() * spec.instance({}));
+  if (!spec.has_arrays()) {
+    transforms_.push_back(transforms_.back() * MgfInstances(spec).transform());
     *last = index;
     return;
   }
@@ -276,39 +307,25 @@ void Reader::xf_block(const MgfFile& file, size_t index, size_t end, size_t* las
     else if (depth-- == 0) break;
   }
   if (close >= end) throw_error(at, "'xf': the array's body is not ended by a bare 'xf' in this file");
-  std::vector<int> idx(sizes.size(), 0);
-  bool empty = false;
-  for (int s : sizes) empty |= s == 0;
-  while (!empty) {
+  for (MgfInstances instance(spec); !instance.done(); instance.next()) {
     size_t depth = transforms_.size();
-    transforms_.push_back(transforms_.back() * spec.instance(idx));
+    transforms_.push_back(transforms_.back() * instance.transform());
     run_lines(file, index + 1, close);
     if (transforms_.size() != depth + 1)
       throw_error(at, "'xf': a transform begun inside the array's body is not ended in it");
     transforms_.pop_back();
-    int d = int(idx.size()) - 1;  // the last array varies fastest
-    while (d >= 0 && ++idx[d] == sizes[d]) idx[d--] = 0;
-    if (d < 0) break;
   }
   *last = close;
 }
 
 void Reader::include(const MgfFile& file, const MgfLine& l, const FileLoc& at) {
   count(l, 1, size_t(-1), at);
-  fs::path p = fs::path(l.words[1]);
-  std::string path = (p.is_absolute() ? p : file.directory / p).lexically_normal().string();
+  std::string path = relative_to(file, l.words[1]);
   MgfTransformSpec spec = parse_mgf_transform(std::span(l.words).subspan(2), at);
-  std::vector<int> sizes = spec.array_sizes();
-  std::vector<int> idx(sizes.size(), 0);
-  for (int s : sizes)
-    if (s == 0) return;
-  while (true) {
-    transforms_.push_back(transforms_.back() * spec.instance(idx));
+  for (MgfInstances instance(spec); !instance.done(); instance.next()) {
+    transforms_.push_back(transforms_.back() * instance.transform());
     run_file(path, at);
     transforms_.pop_back();
-    int d = int(idx.size()) - 1;
-    while (d >= 0 && ++idx[d] == sizes[d]) idx[d--] = 0;
-    if (d < 0) break;
   }
 }
 
@@ -318,9 +335,15 @@ void Reader::color_entity(const MgfLine& l, const FileLoc& at) {
   if (k == "cxy") {
     count(l, 2, 2, at);
     double x = real(l, 1, at), y = real(l, 2, at);
-    if (x < 0 || y <= 0 || x + y > 1)
-      throw_error(at, "'cxy': chromaticity ({}, {}) needs x >= 0, y > 0 and x + y <= 1", x, y);
-    c = mgf_color_from_xy(x, y);
+    if (x >= 0 && y > 0 && x + y <= 1) {
+      c = mgf_color_from_xy(x, y);
+      return;
+    }
+    std::string problem =
+        fmt::format("'cxy': chromaticity ({}, {}) needs x >= 0, y > 0 and x + y <= 1", x, y);
+    if (options_.strict) throw SceneError(at, problem);
+    warn(at, "{}; black is used, as RenderPark does", problem);
+    c = MgfColor{0, 0, 0};
   } else if (k == "cspec") {
     count(l, 4, size_t(-1), at);
     double lo = real(l, 1, at), hi = real(l, 2, at);

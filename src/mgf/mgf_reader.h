@@ -13,6 +13,9 @@ namespace entropic {
 
 struct MgfOptions {
   int divisions = 5;  // facets per quarter circle of curved primitives (reference default 5)
+  // Unknown entities and impossible chromaticities are errors instead of warnings (the
+  // reference parser and RenderPark warn and go on).
+  bool strict = false;
 };
 
 struct MgfMesh {

@@ -10,19 +10,27 @@ namespace {
 
 const std::string kData = std::string(ENTROPIC_SOURCE_DIR) + "/test/data/mgf/";
 
-MgfScene read(const std::string& text, int divisions = 5) {
+MgfScene read(const std::string& text, int divisions = 5, bool strict = false) {
   MgfOptions o;
   o.divisions = divisions;
+  o.strict = strict;
   return read_mgf_string(text, kData + "test.mgf", o);
 }
 
-std::string error_of(const std::string& text) {
+std::string error_of(const std::string& text, bool strict = false) {
   try {
-    read(text);
+    read(text, 5, strict);
   } catch (const SceneError& e) {
     return e.what();
   }
   return "";
+}
+
+// What reading `text` prints on stderr (warnings).
+std::string warnings_of(const std::string& text) {
+  testing::internal::CaptureStderr();
+  read(text);
+  return testing::internal::GetCapturedStderr();
 }
 
 const char* kTriangle = "v a =\np 0 0 0\nv b =\np 1 0 0\nv c =\np 0 1 0\n";
@@ -123,7 +131,7 @@ TEST(MgfReader, IncludesTakeTheEnclosingTransform) {
 }
 
 TEST(MgfReader, ErrorsNameTheLine) {
-  EXPECT_EQ(error_of("v a =\nfoo 1 2\n"), kData + "test.mgf:2: error: unknown MGF entity 'foo'");
+  EXPECT_EQ(error_of("v a =\nfoo 1 2\n", true), kData + "test.mgf:2: error: unknown MGF entity 'foo'");
   EXPECT_EQ(error_of("cxy 1\n"), kData + "test.mgf:1: error: 'cxy' needs 2 arguments, found 1");
   EXPECT_EQ(error_of("\n\nrd x\n"), kData + "test.mgf:3: error: 'rd': 'x' is not a number");
   EXPECT_EQ(error_of("m nope\n"), kData + "test.mgf:1: error: undefined material 'nope'");
@@ -149,6 +157,55 @@ TEST(MgfReader, ErrorsNameTheLine) {
                                          "cycle_a.mgf' is already being read\n"
                                          "  included from " + kData + "cycle_a.mgf:1");
   }
+}
+
+// As the reference parser and RenderPark: unknown entities (a vertex written without its `p`,
+// stray file names) are skipped with one warning that names the first and counts them all.
+TEST(MgfReader, UnknownEntitiesWarnOnceWithACount) {
+  std::string text = std::string(kTriangle) + "v d =\n0 0 1\n/usr/people/x/table.rad\nf a b c\n0 0 2\n";
+  EXPECT_EQ(warnings_of(text),
+            kData + "test.mgf:8: warning: unknown MGF entity '0' ignored; 3 lines with unknown "
+                    "entities in all (--mgf-strict makes them errors)\n");
+  EXPECT_EQ(read(text).triangles(), 1u);
+  EXPECT_EQ(error_of(text, true), kData + "test.mgf:8: error: unknown MGF entity '0'");
+}
+
+TEST(MgfReader, ImpossibleChromaticityIsBlackWithAWarning) {
+  std::string text = std::string(kTriangle) + "c\ncxy .4 0\nrd .5\nf a b c\n";
+  EXPECT_EQ(warnings_of(text),
+            kData + "test.mgf:8: warning: 'cxy': chromaticity (0.4, 0) needs x >= 0, y > 0 and "
+                    "x + y <= 1; black is used, as RenderPark does\n");
+  MgfScene s = read(text);
+  EXPECT_EQ(s.materials[0].rd_color, (MgfColor{0, 0, 0}));
+  EXPECT_EQ(error_of(text, true), kData + "test.mgf:8: error: 'cxy': chromaticity (0.4, 0) "
+                                          "needs x >= 0, y > 0 and x + y <= 1");
+}
+
+TEST(MgfReader, AnObjectLeftOpenWarns) {
+  EXPECT_EQ(warnings_of(std::string(kTriangle) + "o table\no leg\nf a b c\no\n"),
+            kData + "test.mgf:10: warning: 'o' not ended: the file ends with object 'table' open\n");
+  EXPECT_EQ(error_of("o\n"), kData + "test.mgf:1: error: 'o': no object to end");
+}
+
+TEST(MgfReader, IesFilesMustExist) {
+  EXPECT_EQ(error_of("\nies missing.ies -t 0 0 1\n"),
+            kData + "test.mgf:2: error: 'ies': cannot open IES file '" + kData + "missing.ies'");
+  EXPECT_EQ(warnings_of("ies lamp.ies -m 2\n"),
+            kData + "test.mgf:1: warning: 'ies': IES luminaire 'lamp.ies' is not rendered\n");
+}
+
+// Each instance of an array is one product away from the previous one: 100,000 instances of
+// a triangle take well under a second (they took minutes when each instance was rebuilt
+// from its index), and the last one is where 99,999 steps put it.
+TEST(MgfReader, ArraysAreLinearInTheirSize) {
+  MgfScene s = read(std::string(kTriangle) + "xf -a 100000 -t 0.5 0 0 -a 1 -rz 0\nf a b c\nxf\n");
+  ASSERT_EQ(s.triangles(), 100000u);
+  EXPECT_NEAR(s.meshes[0].p[3 * 99999].x, 0.5 * 99999, 1e-2);
+  MgfScene r = read(std::string(kTriangle) + "xf -i 5 -t 2 0 0\nf a b c\nxf\n");
+  EXPECT_NEAR(r.meshes[0].p[0].x, 10, 1e-6);  // -i repeats the transform
+  EXPECT_EQ(error_of("xf -a 3000000000 -t 1 0 0\n"),
+            kData + "test.mgf:1: error: 'xf': 3000000000 is outside the integer range "
+                    "-2147483647 to 2147483647");
 }
 
 TEST(MgfReader, ErrorsInIncludedFilesNameTheIncludeLine) {

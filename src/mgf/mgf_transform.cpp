@@ -6,29 +6,50 @@ namespace entropic {
 
 namespace {
 
-Transform power(const Transform& t, int k) {
+// t^k by squaring: `-i N` costs log N products.
+Transform power(Transform t, int k) {
   Transform r;
-  for (int i = 0; i < k; ++i) r = t * r;
+  for (; k > 0; k /= 2, t = t * t)
+    if (k % 2) r = t * r;
   return r;
 }
 
 }  // namespace
 
-std::vector<int> MgfTransformSpec::array_sizes() const {
-  std::vector<int> sizes;
+bool MgfTransformSpec::has_arrays() const {
   for (const auto& g : groups)
-    if (g.array) sizes.push_back(g.count);
-  return sizes;
+    if (g.array) return true;
+  return false;
 }
 
-Transform MgfTransformSpec::instance(std::span<const int> indices) const {
-  Transform total;
-  size_t next_index = 0;
-  for (const auto& g : groups) {
-    int k = g.array ? indices[next_index++] : g.count;
-    total = power(g.transform, k) * total;  // later groups act after earlier ones
+MgfInstances::MgfInstances(const MgfTransformSpec& spec)
+    : spec_(spec), index_(spec.groups.size(), 0) {
+  for (const auto& g : spec.groups) {
+    done_ |= g.array && g.count == 0;
+    power_.push_back(g.array ? Transform() : power(g.transform, g.count));
   }
-  return total;
+  compose();
+}
+
+void MgfInstances::compose() {
+  current_ = Transform();
+  for (const Transform& p : power_) current_ = p * current_;  // later groups act after
+}
+
+void MgfInstances::next() {
+  size_t g = spec_.groups.size();
+  while (g-- > 0) {
+    const MgfTransformGroup& group = spec_.groups[g];
+    if (!group.array) continue;
+    if (++index_[g] < group.count) {
+      power_[g] = group.transform * power_[g];
+      compose();
+      return;
+    }
+    index_[g] = 0;
+    power_[g] = Transform();
+  }
+  done_ = true;
 }
 
 MgfTransformSpec parse_mgf_transform(std::span<const std::string> words, const FileLoc& loc) {

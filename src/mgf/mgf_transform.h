@@ -20,10 +20,27 @@ struct MgfTransformGroup {
 
 struct MgfTransformSpec {
   std::vector<MgfTransformGroup> groups;
-  // The sizes of the -a arrays, in order (the last varies fastest).
-  std::vector<int> array_sizes() const;
-  // The transform of the array instance with these indices (one per -a group).
-  Transform instance(std::span<const int> indices) const;
+  bool has_arrays() const;
+};
+
+// The instances of a spec's arrays in order (the last array varies fastest), each transform
+// built from the previous one: a whole array costs one product per instance, not one per
+// index of each instance. A spec without arrays has one instance.
+class MgfInstances {
+ public:
+  explicit MgfInstances(const MgfTransformSpec& spec);
+  bool done() const { return done_; }
+  const Transform& transform() const { return current_; }
+  void next();
+
+ private:
+  void compose();
+
+  const MgfTransformSpec& spec_;
+  std::vector<int> index_;        // per group: the array index (0 for -i groups)
+  std::vector<Transform> power_;  // per group: its transform to the power index_
+  Transform current_;
+  bool done_ = false;
 };
 
 // Parses `words`; a bad option or argument is a SceneError at `loc`.

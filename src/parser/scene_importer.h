@@ -25,6 +25,8 @@ struct ImportOptions {
   std::optional<LookAt> look_at;       // replaces the importer's default view of a main file
   std::optional<float> fov;            // degrees
   std::optional<int> curve_divisions;  // facets per quarter circle of curved primitives
+  bool strict = false;    // unknown entities and impossible values are errors, not warnings
+  bool onesided = false;  // every surface invisible from its back (RenderPark's default)
 };
 
 // `loc` is where the file was named (an Include/Import directive, or no position for the
