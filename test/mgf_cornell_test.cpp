@@ -24,8 +24,7 @@ TEST(MgfCornell, MatchesThePbrtCornellBox) {
 }
 
 TEST(MgfCornell, ConvertedSceneRendersIdentically) {
-  std::filesystem::path dir = std::filesystem::temp_directory_path() / "entropic-mgf-convert";
-  std::filesystem::create_directories(dir);
+  std::filesystem::path dir = test::scratch_dir("entropic-mgf-convert");
   std::string out = (dir / "cornell.pbrt").string();
   test::convert_scene(kDir + "scene-mgf.pbrt", out);
   EXPECT_TRUE(test::images_identical(render_file(kDir + "scene-mgf.pbrt"), render_file(out)));

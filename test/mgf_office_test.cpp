@@ -46,8 +46,7 @@ TEST(MgfOffice, BothViewsRenderWellExposed) {
 }
 
 TEST(MgfOffice, ConvertedSceneRendersIdentically) {
-  fs::path dir = fs::temp_directory_path() / "entropic-mgf-office-convert";
-  fs::create_directories(dir);
+  fs::path dir = test::scratch_dir("entropic-mgf-office-convert");
   std::string out = (dir / "office.pbrt").string();
   test::convert_scene(kDir + "view1.pbrt", out);
   EXPECT_TRUE(test::images_identical(test::render_file(kDir + "view1.pbrt", 16, 12, 4),
@@ -55,12 +54,12 @@ TEST(MgfOffice, ConvertedSceneRendersIdentically) {
   fs::remove_all(dir);
 }
 
-// A two-sided emitter (L = ed / pi = 10 / pi, grey) 2 m wide far from x = 0, seen head-on:
-// the centre pixel sees only it, a corner pixel sees nothing. (The camera's handedness flip
-// once mirrored the world about x = 0 and lost such scenes.)
+// A two-sided emitter 2 m wide far from x = 0, seen head-on: the centre pixel sees only it, a
+// corner pixel sees nothing. (The camera's handedness flip once mirrored the world about
+// x = 0 and lost such scenes.) The automatic exposure shows the mean radiance, here half the
+// panel's (its power leaves both sides of it: Phi / (pi A) = 2 ed / (pi K)), as 0.18.
 TEST(MgfCamera, LookAtFramesAnOffCentreScene) {
-  fs::path dir = fs::temp_directory_path() / "entropic-mgf-off-centre";
-  fs::create_directories(dir);
+  fs::path dir = test::scratch_dir("entropic-mgf-off-centre");
   std::string path = (dir / "panel.mgf").string();
   std::ofstream(path) << "m glow =\n\ted 10\n"
                          "v a =\n\tp 2 5 0\nv b =\n\tp 4 5 0\nv c =\n\tp 4 5 2\nv d =\n\tp 2 5 2\n"
@@ -69,8 +68,8 @@ TEST(MgfCamera, LookAtFramesAnOffCentreScene) {
   options.look_at = ImportOptions::LookAt{Point3(3, 0, 1), Point3(3, 5, 1), Vec3(0, 0, 1)};
   options.fov = 60;
   Image image = test::render_file(path, 9, 9, 4, options);
-  EXPECT_NEAR(image.at(4, 4, 0), 10 / kPi, 1e-4);
-  EXPECT_NEAR(image.at(4, 4, 1), 10 / kPi, 1e-4);
+  EXPECT_NEAR(image.at(4, 4, 0), 0.09, 1e-5);
+  EXPECT_NEAR(image.at(4, 4, 1), 0.09, 1e-5);
   EXPECT_EQ(image.at(0, 0, 0), 0.0f);
   fs::remove_all(dir);
 }

@@ -13,9 +13,11 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// A grey two-sided emitter (ed 10: L = 10 / pi) at y = 5 behind a wall at y = 3 that faces it
-// (its winding normal is +y), both 2 m wide around x = 0, z = 0; the camera at the origin
-// looks down +y at the back of the wall.
+// A grey two-sided emitter (ed 10) at y = 5 behind a wall at y = 3 that faces it (its winding
+// normal is +y), both 2 m wide around x = 0, z = 0; the camera at the origin looks down +y at
+// the back of the wall. The automatic exposure shows the mean radiance Phi / (pi A (1 - rho))
+// as 0.18: with Phi = 2 * 4 ed / K, A = 8 and rho = 0.25 that is ed / (0.75 pi K), so the
+// emitter's L = ed / (pi K) shows as 0.18 * 0.75.
 std::string scene(int wall_sides) {
   return "m glow =\n\ted 10\n"
          "v a =\n\tp -1 5 -1\nv b =\n\tp 1 5 -1\nv c =\n\tp 1 5 1\nv d =\n\tp -1 5 1\n"
@@ -28,10 +30,8 @@ std::string scene(int wall_sides) {
 class MgfSides : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("entropic-mgf-sides-" +
-            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::create_directories(dir_);
+    dir_ = test::scratch_dir("entropic-mgf-sides-" +
+                             std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
     options_.look_at = ImportOptions::LookAt{Point3(0, 0, 0), Point3(0, 5, 0), Vec3(0, 0, 1)};
     options_.fov = 20;
   }
@@ -49,7 +49,7 @@ class MgfSides : public ::testing::Test {
 // Through the back of the one-sided wall the camera sees the emitter; the two-sided wall's
 // unlit back is black.
 TEST_F(MgfSides, OneSidedWallIsInvisibleFromBehind) {
-  EXPECT_NEAR(centre(1), 10 / kPi, 1e-4);
+  EXPECT_NEAR(centre(1), 0.18 * 0.75, 1e-5);
   EXPECT_EQ(centre(2), 0.0f);
 }
 

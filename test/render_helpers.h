@@ -2,7 +2,9 @@
 #pragma once
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
+#include <filesystem>
 #include <string>
 
 #include "builder/build.h"
@@ -13,6 +15,16 @@
 #include "parser/scene_builder.h"
 
 namespace entropic::test {
+
+// A fresh scratch folder `name-<pid>` in the temporary folder: the process id keeps
+// concurrent runs of the suite (other build trees) apart.
+inline std::filesystem::path scratch_dir(const std::string& name) {
+  std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / (name + "-" + std::to_string(getpid()));
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
+}
 
 // Builds and renders a description quietly; returns the film's image.
 inline Image render_description(const SceneDescription& d) {

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "mgf/mgf_exposure.h"
+
 #include "parser/scene_importer.h"
 
 namespace entropic {
@@ -64,11 +66,19 @@ void import_mgf(const std::string& path, ParserTarget& target, const FileLoc& lo
   if (options.curve_divisions) mgf.divisions = *options.curve_divisions;
   mgf.strict = options.strict;
   MgfScene scene = read_mgf_file(path, loc, mgf);
-  if (loc.line == 0 && !loc.file) {  // the main file: it needs a camera and a world
+  if (loc.line == 0 && !loc.file) {  // the main file: it needs a camera, a film and a world
     FileLoc at{source_file(path), 0, 0};
     float fov = options.fov.value_or(45);
     emit_mgf_camera(options.look_at ? *options.look_at : default_mgf_view(scene.bounds, fov), fov,
                     target, at);
+    std::optional<double> iso = mgf_auto_iso(scene);
+    std::vector<Parameter> film;
+    if (iso) film.push_back(Parameter{ParamType::Float, "iso", {*iso}, {}, {}, at, false});
+    target.film("rgb", ParamDict(std::move(film), at), at);
+    if (scene.meshes.empty())
+      warn(at, "the MGF scene has no geometry: the image will be black");
+    else if (!iso)
+      warn(at, "the MGF scene has no emitter (no material with 'ed' > 0): the image will be black");
     target.world_begin(at);
   }
   emit_mgf_scene(scene, target);

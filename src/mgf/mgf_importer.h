@@ -18,7 +18,8 @@ ImportOptions::LookAt default_mgf_view(const Bounds3& bounds, float fov = 45);
 
 // Reads `path` and calls `target` for it: per mesh, AttributeBegin, AreaLightSource (emitters),
 // Material, Shape "trianglemesh", AttributeEnd. As the main file (`loc` without a position) it
-// first sets the camera (options.look_at, else default_mgf_view; options.fov) and calls
+// first sets the camera (options.look_at, else default_mgf_view; options.fov), the film (the
+// automatic exposure of mgf_auto_iso; a warning when the image would be black) and calls
 // WorldBegin. options.curve_divisions replaces MgfOptions' default.
 void import_mgf(const std::string& path, ParserTarget& target, const FileLoc& loc,
                 const ImportOptions& options);

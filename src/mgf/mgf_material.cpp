@@ -57,7 +57,7 @@ MappedMaterial map_mgf_material(const MgfMaterial& m, const FileLoc& loc) {
 
 std::optional<ParamDict> map_mgf_emission(const MgfMaterial& m, const FileLoc& loc) {
   if (!(m.ed > 0)) return std::nullopt;
-  RGB L = mgf_color_to_rgb(m.ed_color, m.ed / kPi);
+  RGB L = mgf_color_to_rgb(m.ed_color, m.ed / (kPi * kMgfLuminousEfficacy));
   return ParamDict({rgb_param("L", L, loc), bool_param("twosided", m.sides == 2, loc)}, loc);
 }
 

@@ -35,9 +35,15 @@ struct MappedMaterial {
 };
 MappedMaterial map_mgf_material(const MgfMaterial& m, const FileLoc& loc);
 
-// The "diffuse" area light of an emitter (ed > 0): L = ed / pi (a Lambertian emitter of
-// exitance ed), rendered in MGF's photometric units (cd/m^2) as linear sRGB; two-sided
-// when `sides 2`. Nullopt when ed = 0.
+// MGF's `ed` is a luminous exitance (lm/m^2); entropic renders radiometric units (W/m^2/sr).
+// White light of 1 W is taken to give 183.07 lm, RenderPark's white luminous efficacy (its
+// WHITE_EFFICACY, for equal-energy white); Radiance's mgf2rad uses 179 lm/W (WHTEFFICACY), so
+// the same file is 2.3% brighter there.
+inline constexpr double kMgfLuminousEfficacy = 183.07;  // lm/W
+
+// The "diffuse" area light of an emitter (ed > 0): L = ed / (pi * kMgfLuminousEfficacy) (a
+// Lambertian emitter of luminous exitance ed) as linear sRGB; two-sided when `sides 2`.
+// Nullopt when ed = 0.
 std::optional<ParamDict> map_mgf_emission(const MgfMaterial& m, const FileLoc& loc);
 
 }  // namespace entropic
