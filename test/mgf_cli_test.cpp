@@ -64,6 +64,47 @@ TEST_F(Cli, ConvertPassesTheCameraAndDivisionsToTheImporter) {
   EXPECT_NE(read_text(dir_ / "ball-0.ply").find("element face 48\n"), std::string::npos);
 }
 
+// A failed conversion leaves the files of the last good one as they were, and no temporary
+// files; a good one replaces them and removes meshes the new scene no longer has.
+TEST_F(Cli, ConvertWritesUnderTemporaryNames) {
+  std::string two = write("two.mgf", std::string(kLitFloor) + "m other =\n\trd .2\nf f1 l1 l2\n");
+  std::string out = (dir_ / "scene.pbrt").string();
+  ASSERT_EQ(run("convert " + two + " -o " + out).status, 0);
+  std::string pbrt = read_text(out), ply = read_text(dir_ / "scene-2.ply");
+  ASSERT_FALSE(ply.empty());
+  std::string bad = write("bad.mgf", std::string(kLitFloor) + "sides 3\n");
+  Result r = run("convert " + bad + " -o " + out);
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.output.find("bad.mgf:26: error: 'sides' must be 1 or 2, found 3"), std::string::npos)
+      << r.output;
+  EXPECT_EQ(read_text(out), pbrt);
+  EXPECT_EQ(read_text(dir_ / "scene-2.ply"), ply);
+  for (const auto& entry : fs::directory_iterator(dir_))
+    EXPECT_EQ(entry.path().filename().string().find(".tmp-"), std::string::npos) << entry.path();
+  std::string one = write("one.mgf", kLitFloor);
+  ASSERT_EQ(run("convert " + one + " -o " + out).status, 0);
+  EXPECT_TRUE(fs::exists(dir_ / "scene-1.ply"));
+  EXPECT_FALSE(fs::exists(dir_ / "scene-2.ply"));
+}
+
+// Unknown entities are skipped with a warning, or with --mgf-strict fail the render.
+TEST_F(Cli, MgfStrictMakesUnknownEntitiesErrors) {
+  std::string scene = write("stray.mgf", std::string(kLitFloor) + "/usr/people/lib/table.rad\n");
+  std::string args = " --lookat 0 -3 2  0 0 0  0 0 1 --resolution 4 4 --spp 1 --quiet -o " +
+                     (dir_ / "stray.exr").string();
+  Result tolerant = run("render " + scene + args);
+  EXPECT_EQ(tolerant.status, 0) << tolerant.output;
+  EXPECT_NE(tolerant.output.find("stray.mgf:26: warning: unknown MGF entity "
+                                 "'/usr/people/lib/table.rad' ignored; 1 line with unknown "
+                                 "entities in all"),
+            std::string::npos)
+      << tolerant.output;
+  Result strict = run("render " + scene + args + " --mgf-strict");
+  EXPECT_EQ(strict.status, 1);
+  EXPECT_NE(strict.output.find("stray.mgf:26: error: unknown MGF entity"), std::string::npos)
+      << strict.output;
+}
+
 // CLI11 reports the count; it exits with its own status for argument mismatches (114), not 1.
 TEST_F(Cli, LookAtNeedsNineNumbers) {
   std::string scene = write("floor.mgf", kLitFloor);

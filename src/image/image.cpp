@@ -2,13 +2,14 @@
 
 #include <OpenImageIO/imageio.h>
 #include <fmt/format.h>
-#include <unistd.h>
 
 #include <array>
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
 #include <stdexcept>
+
+#include "core/file_path.h"
 
 namespace entropic {
 
@@ -161,10 +162,7 @@ std::string write_with_oiio(const std::string& path, const Image& image, bool ex
 void write_image(const std::string& path, const Image& image) {
   namespace fs = std::filesystem;
   const fs::path target(path);
-  // OIIO picks the format by extension, so the real extension stays last.
-  fs::path temp = target.parent_path() /
-                  fmt::format("{}.tmp-{}{}", target.stem().string(), getpid(),
-                              target.extension().string());
+  fs::path temp = temporary_path(path);  // OIIO picks the format by the extension it keeps
   std::string error = write_with_oiio(temp.string(), image, is_exr(target));
   std::error_code ec;
   if (error.empty()) {

@@ -7,6 +7,8 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "core/file_path.h"
+
 namespace entropic {
 
 namespace {
@@ -48,12 +50,25 @@ void put(std::string& out, T v) {
 
 }  // namespace
 
-PbrtWriter::PbrtWriter(const std::string& path) : path_(path), out_(path) {
+PbrtWriter::PbrtWriter(const std::string& path)
+    : path_(path), out_(temporary_path(path)), temporary_(temporary_path(path)) {
   if (!out_) throw std::runtime_error(fmt::format("cannot write '{}'", path));
   std::filesystem::path p(path);
   stem_ = p.stem().string();
   directory_ = p.parent_path().string();
   line("# Written by entropic convert");
+}
+
+PbrtWriter::~PbrtWriter() {
+  out_.close();
+  if (temporary_.empty()) return;
+  std::error_code ec;
+  std::filesystem::remove(temporary_, ec);
+  for (const std::string& t : ply_temporaries_) std::filesystem::remove(t, ec);
+}
+
+std::string PbrtWriter::ply_path(int mesh) const {
+  return (std::filesystem::path(directory_) / fmt::format("{}-{}.ply", stem_, mesh)).string();
 }
 
 void PbrtWriter::line(const std::string& text) {
@@ -71,7 +86,7 @@ std::string PbrtWriter::write_ply(const ParamDict& params) {
   const Parameter* N = params.find("N");
   const Parameter* indices = params.find("indices");
   size_t vertices = P->numbers.size() / 3, faces = indices->numbers.size() / 3;
-  std::string name = fmt::format("{}-{}.ply", stem_, meshes_++);
+  std::string file = ply_path(meshes_++);
   std::string header = fmt::format(
       "ply\nformat binary_little_endian 1.0\ncomment written by entropic convert\n"
       "element vertex {}\nproperty float x\nproperty float y\nproperty float z\n{}"
@@ -88,11 +103,11 @@ std::string PbrtWriter::write_ply(const ParamDict& params) {
     body.push_back(char(3));
     for (int c = 0; c < 3; ++c) put(body, int32_t(indices->numbers[3 * f + c]));
   }
-  std::filesystem::path file = std::filesystem::path(directory_) / name;
-  std::ofstream ply(file, std::ios::binary);
+  ply_temporaries_.push_back(temporary_path(file));
+  std::ofstream ply(ply_temporaries_.back(), std::ios::binary);
   ply << header << body;
-  if (!ply) throw std::runtime_error(fmt::format("cannot write '{}'", file.string()));
-  return name;
+  if (!ply) throw std::runtime_error(fmt::format("cannot write '{}'", file));
+  return std::filesystem::path(file).filename().string();
 }
 
 void PbrtWriter::camera(const std::string& n, ParamDict p, FileLoc) { directive("Camera " + quoted(n), p); }
@@ -172,8 +187,20 @@ void PbrtWriter::import_begin(const std::string& p, FileLoc) {
 }
 void PbrtWriter::import_end(FileLoc) {}
 void PbrtWriter::end_of_files() {
-  out_.flush();
+  out_.close();
   if (!out_) throw std::runtime_error(fmt::format("cannot write '{}'", path_));
+  // The meshes first, the scene that names them last; then the meshes of an earlier, larger
+  // conversion, which nothing names any more.
+  namespace fs = std::filesystem;
+  auto rename = [](const std::string& from, const std::string& to) {
+    std::error_code ec;
+    fs::rename(from, to, ec);
+    if (ec) throw std::runtime_error(fmt::format("cannot write '{}': {}", to, ec.message()));
+  };
+  for (size_t n = 0; n < ply_temporaries_.size(); ++n) rename(ply_temporaries_[n], ply_path(int(n)));
+  rename(temporary_, path_);
+  temporary_.clear();
+  for (int n = meshes_; fs::exists(ply_path(n)); ++n) fs::remove(ply_path(n));
 }
 
 }  // namespace entropic

@@ -1,10 +1,13 @@
 // A ParserTarget that writes what it receives as a pbrt-v4 scene file: `entropic convert`
 // plays an MGF (or pbrt) scene into it. Triangle meshes go to binary little-endian PLY files
-// beside the output ("<stem>-<n>.ply"), as Shape "plymesh".
+// beside the output ("<stem>-<n>.ply"), as Shape "plymesh". Every file is written under a
+// temporary name and renamed at end_of_files(), so a conversion that fails leaves the files
+// of an earlier one as they were; a writer destroyed before then removes what it wrote.
 #pragma once
 
 #include <fstream>
 #include <string>
+#include <vector>
 
 #include "parser/parser_target.h"
 
@@ -13,6 +16,9 @@ namespace entropic {
 class PbrtWriter : public ParserTarget {
  public:
   explicit PbrtWriter(const std::string& path);  // throws std::runtime_error if unwritable
+  ~PbrtWriter() override;
+  PbrtWriter(const PbrtWriter&) = delete;
+  PbrtWriter& operator=(const PbrtWriter&) = delete;
 
   void camera(const std::string& name, ParamDict params, FileLoc loc) override;
   void sampler(const std::string& name, ParamDict params, FileLoc loc) override;
@@ -66,8 +72,12 @@ class PbrtWriter : public ParserTarget {
   void directive(const std::string& head, const ParamDict& params);
   std::string write_ply(const ParamDict& params);
 
+  std::string ply_path(int mesh) const;
+
   std::string path_, stem_, directory_;
   std::ofstream out_;
+  std::string temporary_;                // the scene's, empty once renamed
+  std::vector<std::string> ply_temporaries_;  // mesh n's at n
   int indent_ = 0, meshes_ = 0;
 };
 
