@@ -1,5 +1,6 @@
 // MGF's `sides`: a one-sided surface is invisible from behind (to camera and shadow rays), a
 // two-sided one is not; both as imported and after `entropic convert`.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -60,6 +61,40 @@ TEST_F(MgfSides, ConvertKeepsTheWallOneSided) {
   test::convert_scene(mgf, pbrt, options_);
   EXPECT_TRUE(test::images_identical(test::render_file(mgf, 5, 5, 4, options_),
                                      test::render_file(pbrt, 5, 5, 4)));
+}
+
+// A closed 4 x 3 x 2.5 m room, every wall facing in, lit by a one-sided ceiling panel.
+std::string closed_room() {
+  std::string s = "m wall =\n\trd 0.5\n";
+  for (int i = 0; i < 8; ++i)
+    s += fmt::format("v r{} =\n\tp {} {} {}\n", i, i & 1 ? 4 : 0, i & 2 ? 3 : 0, i & 4 ? 2.5 : 0);
+  for (const char* f : {"r0 r1 r3 r2", "r0 r4 r5 r1", "r0 r2 r6 r4", "r1 r5 r7 r3",
+                        "r2 r3 r7 r6", "r4 r6 r7 r5"})
+    s += fmt::format("f {}\n", f);
+  return s + "m lamp =\n\tsides 1\n\ted 1000\n"
+             "v l1 =\n\tp 1.5 1 2.4\nv l2 =\n\tp 1.5 2 2.4\nv l3 =\n\tp 2.5 2 2.4\n"
+             "v l4 =\n\tp 2.5 1 2.4\nf l1 l2 l3 l4\n";
+}
+
+// The default camera of a closed room is inside it, so the image is not black.
+TEST_F(MgfSides, TheDefaultCameraOfAClosedRoomIsInside) {
+  std::string path = (dir_ / "room.mgf").string();
+  std::ofstream(path) << closed_room();
+  Image image = test::render_file(path, 8, 8, 4);
+  EXPECT_GT(image.at(4, 4, 1), 0.02f);
+}
+
+// From outside, the room's near wall hides it; with every surface one-sided (--onesided,
+// RenderPark's default) the camera sees through the wall's back onto the lit far wall.
+TEST_F(MgfSides, OneSidedRoomsAreSeenIntoFromOutside) {
+  std::string path = (dir_ / "room.mgf").string();
+  std::ofstream(path) << closed_room();
+  ImportOptions outside;
+  outside.look_at = ImportOptions::LookAt{Point3(-3, 1.5f, 1.25f), Point3(2, 1.5f, 1.25f), Vec3(0, 0, 1)};
+  outside.fov = 20;
+  EXPECT_EQ(test::render_file(path, 5, 5, 4, outside).at(2, 2, 1), 0.0f);
+  outside.onesided = true;
+  EXPECT_GT(test::render_file(path, 5, 5, 4, outside).at(2, 2, 1), 0.02f);
 }
 
 }  // namespace

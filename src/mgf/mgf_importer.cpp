@@ -1,21 +1,10 @@
 #include "mgf/mgf_importer.h"
 
-#include <cmath>
-
 #include "mgf/mgf_exposure.h"
-
+#include "mgf/mgf_view.h"
 #include "parser/scene_importer.h"
 
 namespace entropic {
-
-ImportOptions::LookAt default_mgf_view(const Bounds3& bounds, float fov) {
-  Point3 c;
-  float r;
-  bounds.bounding_sphere(&c, &r);
-  if (bounds.empty()) c = Point3(), r = 1;
-  float distance = std::max(r, 1e-3f) / std::sin(radians(fov / 2)) * 1.05f;
-  return {c + normalize(Vec3(1, -2, 1)) * distance, c, Vec3(0, 0, 1)};
-}
 
 void emit_mgf_camera(const ImportOptions::LookAt& v, float fov, ParserTarget& target,
                      const FileLoc& loc) {
@@ -29,7 +18,7 @@ void emit_mgf_camera(const ImportOptions::LookAt& v, float fov, ParserTarget& ta
                 loc);
 }
 
-void emit_mgf_scene(const MgfScene& scene, ParserTarget& target) {
+void emit_mgf_scene(const MgfScene& scene, bool onesided, ParserTarget& target) {
   for (const MgfMesh& mesh : scene.meshes) {
     const FileLoc& loc = mesh.loc;
     const MgfMaterial& m = scene.materials[size_t(mesh.material)];
@@ -53,7 +42,7 @@ void emit_mgf_scene(const MgfScene& scene, ParserTarget& target) {
                                std::vector<double>(mesh.indices.begin(), mesh.indices.end()),
                                {}, {}, loc, false});
     // `sides 1`: invisible from the back (entropic's "onesided" shape parameter).
-    if (m.sides == 1)
+    if (m.sides == 1 || onesided)
       params.push_back(Parameter{ParamType::Bool, "onesided", {}, {}, {true}, loc, false});
     target.shape("trianglemesh", ParamDict(std::move(params), loc), loc);
     target.attribute_end(loc);
@@ -69,7 +58,7 @@ void import_mgf(const std::string& path, ParserTarget& target, const FileLoc& lo
   if (loc.line == 0 && !loc.file) {  // the main file: it needs a camera, a film and a world
     FileLoc at{source_file(path), 0, 0};
     float fov = options.fov.value_or(45);
-    emit_mgf_camera(options.look_at ? *options.look_at : default_mgf_view(scene.bounds, fov), fov,
+    emit_mgf_camera(options.look_at ? *options.look_at : default_mgf_view(scene, fov), fov,
                     target, at);
     std::optional<double> iso = mgf_auto_iso(scene);
     std::vector<Parameter> film;
@@ -81,7 +70,7 @@ void import_mgf(const std::string& path, ParserTarget& target, const FileLoc& lo
       warn(at, "the MGF scene has no emitter (no material with 'ed' > 0): the image will be black");
     target.world_begin(at);
   }
-  emit_mgf_scene(scene, target);
+  emit_mgf_scene(scene, options.onesided, target);
 }
 
 namespace {

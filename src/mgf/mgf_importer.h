@@ -12,10 +12,6 @@
 
 namespace entropic {
 
-// A view of the whole bounding box from the front right, above (MGF's +Z is up): the bounding
-// sphere fits the image's shorter side at a field of view of `fov` degrees.
-ImportOptions::LookAt default_mgf_view(const Bounds3& bounds, float fov = 45);
-
 // Reads `path` and calls `target` for it: per mesh, AttributeBegin, AreaLightSource (emitters),
 // Material, Shape "trianglemesh", AttributeEnd. As the main file (`loc` without a position) it
 // first sets the camera (options.look_at, else default_mgf_view; options.fov), the film (the
@@ -24,8 +20,9 @@ ImportOptions::LookAt default_mgf_view(const Bounds3& bounds, float fov = 45);
 void import_mgf(const std::string& path, ParserTarget& target, const FileLoc& loc,
                 const ImportOptions& options);
 
-// The directives for an MGF scene already read.
-void emit_mgf_scene(const MgfScene& scene, ParserTarget& target);
+// The directives for an MGF scene already read; `onesided` makes every surface one-sided, as
+// `sides 1` does.
+void emit_mgf_scene(const MgfScene& scene, bool onesided, ParserTarget& target);
 // A perspective camera: Scale -1 1 1 then pbrt's LookAt (MGF is right-handed; the scale, in
 // camera space, keeps the image unmirrored), and the "fov" parameter.
 void emit_mgf_camera(const ImportOptions::LookAt& view, float fov, ParserTarget& target,
