@@ -38,5 +38,8 @@ inline RGB sqrt(const RGB& c) { return {std::sqrt(c.r), std::sqrt(c.g), std::sqr
 inline RGB clamp_zero(const RGB& c) {
   return {std::max(0.0f, c.r), std::max(0.0f, c.g), std::max(0.0f, c.b)};
 }
+inline RGB clamp(const RGB& c, float lo, float hi) {
+  return {std::clamp(c.r, lo, hi), std::clamp(c.g, lo, hi), std::clamp(c.b, lo, hi)};
+}
 
 }  // namespace entropic

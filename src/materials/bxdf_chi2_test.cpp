@@ -8,6 +8,7 @@
 #include "materials/conductor_bxdf.h"
 #include "materials/dielectric_bxdf.h"
 #include "materials/diffuse_bxdf.h"
+#include "materials/diffuse_transmission_bxdf.h"
 
 namespace entropic {
 namespace {
@@ -16,7 +17,7 @@ using bxdf_testing::chi2_test;
 using bxdf_testing::direction_deg;
 
 // Every configuration below is one test; the overall false-failure rate is held at 1e-3.
-constexpr int kTestCount = 4 + 8 + 10 * 2 + 4;
+constexpr int kTestCount = 4 + 8 + 10 * 2 + 4 + 4;
 constexpr int kSamples = 100000;
 const double kSignificance = bxdf_testing::sidak_significance(1e-3, kTestCount);
 
@@ -86,6 +87,17 @@ TEST(Chi2, RoughDielectricSingleLobes) {
       EXPECT_EQ(r.failure, "");
       EXPECT_GT(r.p_value, kSignificance) << "theta " << theta << " chi2 " << r.statistic;
     }
+}
+
+// Both hemispheres at once: the lobe choice by the larger channel and each cosine lobe.
+TEST(Chi2, DiffuseTransmission) {
+  struct Case { RGB r, t; float theta; };
+  for (Case c : {Case{RGB(0.5f), RGB(0.3f), 20}, Case{RGB(0.1f, 0.6f, 0.2f), RGB(0.7f), 70},
+                 Case{RGB(0.8f), RGB(0.05f), 150}, Case{RGB(0), RGB(0.4f), 40}}) {
+    DiffuseTransmissionBxDF bxdf(c.r, c.t);
+    expect_fits(bxdf, direction_deg(c.theta, 30), TransportMode::Radiance, 3,
+                fmt::format("diffuse transmission, theta_o {}", c.theta));
+  }
 }
 
 // The test must be able to fail: a density that is slightly off is rejected.

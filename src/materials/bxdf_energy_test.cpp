@@ -6,7 +6,9 @@
 #include "materials/conductor_bxdf.h"
 #include "materials/dielectric_bxdf.h"
 #include "materials/diffuse_bxdf.h"
+#include "materials/diffuse_transmission_bxdf.h"
 #include "materials/fresnel.h"
+#include "materials/thin_dielectric_bxdf.h"
 
 namespace entropic {
 namespace {
@@ -166,6 +168,67 @@ TEST(Energy, SampledValuesAgreeWithEvaluation) {
         EXPECT_NEAR(s->pdf, pdf, 1e-3f * std::max(1.0f, pdf));
         EXPECT_NEAR(s->f.g, f.g, 1e-3f * std::max(1.0f, f.g));
       }
+}
+
+TEST(Energy, DiffuseTransmissionSplitsIntoItsTwoAlbedos) {
+  DiffuseTransmissionBxDF bxdf(RGB(0.2f, 0.5f, 0.3f), RGB(0.6f, 0.3f, 0.1f));
+  for (float theta : {10.0f, 60.0f, 130.0f}) {
+    Vec3 wo = direction_deg(theta, 15);
+    // The integral over the sphere: reflectance + transmittance (green 0.5 + 0.3).
+    EXPECT_NEAR(integrated_albedo(bxdf, wo, TransportMode::Radiance, 64), 0.8, 1e-4);
+    Estimate e = sampled_albedo(bxdf, wo, TransportMode::Radiance, 20000);
+    EXPECT_NEAR(e.mean, 0.8, 4 * e.error + 1e-6);
+  }
+  // Reflected samples weigh R / P(reflect), transmitted ones T / P(transmit), with the choice
+  // in proportion to the largest channels, 0.5 and 0.6.
+  Vec3 wo = direction_deg(30);
+  auto reflected = bxdf.sample_f(wo, 0.2f, {0.3f, 0.7f}, TransportMode::Radiance);
+  auto transmitted = bxdf.sample_f(wo, 0.9f, {0.3f, 0.7f}, TransportMode::Radiance);
+  ASSERT_TRUE(reflected && transmitted);
+  EXPECT_GT(reflected->wi.z, 0);
+  EXPECT_LT(transmitted->wi.z, 0);
+  EXPECT_NEAR((reflected->f * abs_cos_theta(reflected->wi) / reflected->pdf).g, 0.5f * 1.1f / 0.5f, 1e-5f);
+  EXPECT_NEAR((transmitted->f * abs_cos_theta(transmitted->wi) / transmitted->pdf).r, 0.6f * 1.1f / 0.6f, 1e-5f);
+  EXPECT_EQ(transmitted->flags, unsigned(kTransmission | kDiffuse));
+  EXPECT_EQ(DiffuseTransmissionBxDF(RGB(0), RGB(0)).flags(), 0u);
+  // Reciprocal on each side, and the same across the surface both ways.
+  Vec3 wi = direction_deg(50, 200), below = direction_deg(120, 80);
+  EXPECT_FLOAT_EQ(bxdf.f(wo, wi, TransportMode::Radiance).g, bxdf.f(wi, wo, TransportMode::Radiance).g);
+  EXPECT_FLOAT_EQ(bxdf.f(wo, below, TransportMode::Radiance).g, bxdf.f(below, wo, TransportMode::Radiance).g);
+  EXPECT_FLOAT_EQ(bxdf.f(wo, below, TransportMode::Radiance).g, 0.3f / float(kPi));
+}
+
+TEST(Energy, ThinDielectricReflectsTheSlabFresnelAndLosesNothing) {
+  // At normal incidence one face reflects r = ((1.5 - 1) / (1.5 + 1))^2 = 0.04; the slab's
+  // interreflections give R = 2r / (1 + r) = 0.0769231.
+  EXPECT_NEAR(ThinDielectricBxDF::reflectance(1, 1.5f), 0.08 / 1.04, 1e-6);
+  EXPECT_NEAR(ThinDielectricBxDF::reflectance(-1, 1.5f), 0.08 / 1.04, 1e-6);
+  EXPECT_EQ(ThinDielectricBxDF::reflectance(0.5f, 1), 0);  // index-matched: all goes through
+  ThinDielectricBxDF pane(1.5f);
+  for (float theta : {0.0f, 45.0f, 80.0f, 160.0f}) {
+    Vec3 wo = direction_deg(theta, 40);
+    float r = ThinDielectricBxDF::reflectance(cos_theta(wo), 1.5f);
+    int reflections = 0;
+    constexpr int kN = 20000;
+    PCG32 rng(3, 4);
+    for (int i = 0; i < kN; ++i) {
+      auto s = pane.sample_f(wo, rng.uniform(), {0.5f, 0.5f}, TransportMode::Radiance);
+      ASSERT_TRUE(s);
+      // Either the mirror direction or straight through, each weighing exactly 1.
+      EXPECT_NEAR((s->f * abs_cos_theta(s->wi) / s->pdf).g, 1, 1e-5f);
+      if (s->flags & kReflection) {
+        ++reflections;
+        EXPECT_NEAR(s->wi.z, wo.z, 1e-6f);
+        EXPECT_NEAR(s->wi.x, -wo.x, 1e-6f);
+      } else {
+        EXPECT_EQ(s->wi, -wo);
+        EXPECT_EQ(s->eta, 1);  // no refraction: no radiance scaling by eta^2
+      }
+    }
+    double sd = std::sqrt(r * (1 - r) / kN);
+    EXPECT_NEAR(double(reflections) / kN, r, 5 * sd + 1e-9) << "theta " << theta;
+  }
+  EXPECT_EQ(pane.f(direction_deg(30), direction_deg(150), TransportMode::Radiance), RGB(0));
 }
 
 TEST(Energy, ReflectionIsReciprocal) {

@@ -50,8 +50,7 @@ float read_eta(const ParamDict& params) {
 }
 
 RGB evaluate_clamped(const Texture& t, const TextureEvalContext& ctx, float lo, float hi) {
-  RGB v = t.evaluate(ctx);
-  return {std::clamp(v.r, lo, hi), std::clamp(v.g, lo, hi), std::clamp(v.b, lo, hi)};
+  return clamp(t.evaluate(ctx), lo, hi);
 }
 
 }  // namespace entropic

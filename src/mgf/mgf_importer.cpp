@@ -1,5 +1,9 @@
 #include "mgf/mgf_importer.h"
 
+#include <fmt/format.h>
+
+#include <atomic>
+
 #include "mgf/mgf_exposure.h"
 #include "mgf/mgf_view.h"
 #include "parser/scene_importer.h"
@@ -25,7 +29,10 @@ void emit_mgf_scene(const MgfScene& scene, bool onesided, ParserTarget& target) 
     target.attribute_begin(loc);
     if (auto emission = map_mgf_emission(m, loc))
       target.area_light_source("diffuse", std::move(*emission), loc);
-    MappedMaterial mapped = map_mgf_material(m, loc);
+    // Process-wide numbers keep the parts of several MGF files in one scene apart.
+    static std::atomic<int> materials{0};
+    MappedMaterial mapped = map_mgf_material(m, fmt::format("mgf-{}", materials++), loc);
+    for (auto& part : mapped.parts) target.make_named_material(part.name, std::move(part.params), loc);
     target.material(mapped.type, std::move(mapped.params), loc);
     std::vector<Parameter> params;
     Parameter p{ParamType::Point3, "P", {}, {}, {}, loc, false};

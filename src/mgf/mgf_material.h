@@ -3,6 +3,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "core/param_dict.h"
 #include "mgf/mgf_color.h"
@@ -18,22 +19,40 @@ struct MgfMaterial {
   bool operator==(const MgfMaterial&) const = default;
 };
 
-// The entropic material for an MGF material (the type and its parameters):
-//   ts > 0          -> "dielectric" eta = nr, roughness = alpha_t (transmission tint and
-//                      magnitude are not representable; a warning says so)
+// The entropic (pbrt-v4) material for an MGF material. Without transmission:
 //   rs > 0, metal or no rd -> "conductor" reflectance = rs colour, roughness = alpha_r
 //   rs > 0 and rd > 0      -> "coateddiffuse" reflectance = rd colour / (1 - rs)
 //                             (mgf2rad's plastic mapping), roughness = alpha_r
-//   otherwise        -> "diffuse" reflectance = rd colour (+ td, see below)
+//   otherwise              -> "diffuse" reflectance = rd colour
+// With ts > 0 on a one-sided surface with an index (ir nr != 1): a "dielectric" interface,
+// eta = nr, roughness = alpha_t (the transmittance's colour and magnitude, which MGF gives
+// for 5 mm of the medium, are not represented). Any other transmitting surface is thin (MGF's
+// `sides 2`, or no index), and is split by the share p = rs + ts of specular scattering:
+//   specular part S: "thindielectric" whose slab reflectance at normal incidence is rs / p
+//                    (so it transmits ts / p); "conductor" (rs colour) when ts = 0
+//   diffuse part D:  "diffusetransmission" reflectance rd / (1 - p), transmittance
+//                    td / (1 - p); "diffuse" when td = 0
+// and the material is "mix" of D and S with amount p (S with probability p), whose mean is
+// MGF's rd + td + rs + ts at normal incidence; S or D alone when the other has no share.
 // Roughness is the RMS slope used directly as the microfacet alpha (remaproughness false).
-// td (diffuse transmission) has no entropic counterpart: a diffuse material reflects it instead
-// (MappedMaterial::approximated, which the reader warns about).
+// Reflectance colours outside the sRGB gamut are scaled down into it (notes say so).
 struct MappedMaterial {
+  struct Part {  // a named material that "mix" refers to, to define before it
+    std::string name;
+    ParamDict params;  // with its "string type"
+  };
   std::string type;
   ParamDict params;
-  bool approximated = false;  // the mapping dropped something (td, transmission colour)
+  std::vector<Part> parts;
+  std::vector<std::string> notes;  // what the mapping could not keep, for a warning
 };
-MappedMaterial map_mgf_material(const MgfMaterial& m, const FileLoc& loc);
+// `name` makes the parts' names ("<name>-specular", "<name>-diffuse"), which must be unique
+// in the scene.
+MappedMaterial map_mgf_material(const MgfMaterial& m, const std::string& name, const FileLoc& loc);
+
+// The eta of a thin dielectric slab whose reflectance at normal incidence is `slab`
+// (0 <= slab < 1): one face reflects r = slab / (2 - slab), and r = ((eta-1)/(eta+1))^2.
+double thin_dielectric_eta(double slab);
 
 // MGF's `ed` is a luminous exitance (lm/m^2); entropic renders radiometric units (W/m^2/sr).
 // White light of 1 W is taken to give 183.07 lm, RenderPark's white luminous efficacy (its

@@ -425,9 +425,13 @@ int Reader::material_index(const FileLoc& at) {
   for (size_t i = 0; i < scene_.materials.size(); ++i)
     if (scene_.materials[i] == m) return last_material_ = int(i);
   scene_.materials.push_back(m);
-  if (map_mgf_material(m, at).approximated)
-    warn(at, "MGF material approximated: entropic has no diffuse transmission, and dielectrics "
-             "carry no transmittance colour");
+  std::vector<std::string> notes = map_mgf_material(m, "", at).notes;
+  if (!notes.empty()) {
+    std::string name = materials_.current_name.empty() ? "(unnamed)" : "'" + materials_.current_name + "'";
+    std::string text;
+    for (const std::string& n : notes) text += (text.empty() ? "" : "; ") + n;
+    warn(at, "MGF material {} approximated: {}", name, text);
+  }
   return last_material_ = int(scene_.materials.size() - 1);
 }
 

@@ -181,6 +181,13 @@ TEST(MgfReader, ImpossibleChromaticityIsBlackWithAWarning) {
                                           "needs x >= 0, y > 0 and x + y <= 1");
 }
 
+// The warning names the material and says what its mapping leaves out.
+TEST(MgfReader, ApproximatedMaterialsAreNamed) {
+  EXPECT_EQ(warnings_of(std::string(kTriangle) + "m frosted =\n\tts .8 .2\n\trs .1 0\nf a b c\n"),
+            kData + "test.mgf:10: warning: MGF material 'frosted' approximated: thindielectric is "
+                    "smooth: the specular roughness is dropped\n");
+}
+
 TEST(MgfReader, AnObjectLeftOpenWarns) {
   EXPECT_EQ(warnings_of(std::string(kTriangle) + "o table\no leg\nf a b c\no\n"),
             kData + "test.mgf:10: warning: 'o' not ended: the file ends with object 'table' open\n");
