@@ -46,6 +46,18 @@ TEST(Albedo, MixAveragesItsMaterials) {
   EXPECT_NEAR(hemispherical_albedo(*mix, up(), up().n, scratch).r, 0.4f, 1e-6f);
 }
 
+// Radiosity is reflection only: transmitted light counts as absorbed. A pane reflects its slab
+// reflectance 2r / (1 + r) = 0.0769 for eta 1.5, diffuse transmission its reflectance; each
+// within the 64 strata's resolution of the lobe choice.
+TEST(Albedo, TransmissionCountsAsAbsorbed) {
+  ScratchBuffer scratch;
+  auto pane = make("thindielectric", {number_param(ParamType::Float, "eta", {1.5})});
+  EXPECT_NEAR(hemispherical_albedo(*pane, up(), up().n, scratch).g, 0.08f / 1.04f, 1.0f / 64);
+  auto paper = make("diffusetransmission", {rgb_param("reflectance", 0.3f, 0.3f, 0.3f),
+                                            rgb_param("transmittance", 0.4f, 0.4f, 0.4f)});
+  EXPECT_NEAR(hemispherical_albedo(*paper, up(), up().n, scratch).g, 0.3f, 0.7f / 64);
+}
+
 // A smooth conductor reflects F(0) at normal incidence, all into the mirror direction: its
 // albedo is Schlick/Fresnel's normal reflectance, here ((n-1)^2 + k^2) / ((n+1)^2 + k^2).
 TEST(Albedo, SmoothConductorIsItsNormalReflectance) {
