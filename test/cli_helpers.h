@@ -20,8 +20,19 @@ struct Result {
   std::string output;  // stdout and stderr together
 };
 
-inline Result run(const std::string& args) {
+// A fresh scratch folder `name-<pid>` in the temporary folder: the process id keeps
+// concurrent runs of the suite (other build trees) apart.
+inline fs::path scratch_dir(const std::string& name) {
+  fs::path dir = fs::temp_directory_path() / (name + "-" + std::to_string(getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+// Runs entropic with `args` in the folder `directory` (the current one if empty).
+inline Result run_in(const std::string& directory, const std::string& args) {
   std::string cmd = std::string(ENTROPIC_BINARY) + " " + args + " 2>&1";
+  if (!directory.empty()) cmd = "cd '" + directory + "' && " + cmd;
   FILE* pipe = popen(cmd.c_str(), "r");
   std::string out;
   std::array<char, 4096> buf;
@@ -30,6 +41,8 @@ inline Result run(const std::string& args) {
   int status = pclose(pipe);
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
 }
+
+inline Result run(const std::string& args) { return run_in("", args); }
 
 // A 16x16, 4 spp scene of a sphere under a constant sky: seven lines, the sphere on line 7.
 inline constexpr const char* kSphereScene = R"(LookAt 0 0 5  0 0 0  0 1 0
@@ -44,12 +57,8 @@ Shape "sphere"
 class Cli : public ::testing::Test {
  protected:
   void SetUp() override {
-    // The process id keeps concurrent runs of the suite (other build trees) apart.
-    dir_ = fs::temp_directory_path() /
-           ("entropic-cli-" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) +
-            "-" + std::to_string(getpid()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
+    dir_ = scratch_dir("entropic-cli-" +
+                       std::string(testing::UnitTest::GetInstance()->current_test_info()->name()));
   }
   void TearDown() override { fs::remove_all(dir_); }
   std::string write(const std::string& name, const std::string& text) {

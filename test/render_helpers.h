@@ -3,9 +3,11 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <string>
 
 #include "builder/build.h"
+#include "cli_helpers.h"
 #include "image/image.h"
 #include "integrators/integrator.h"
 #include "mgf/pbrt_writer.h"

@@ -1,5 +1,8 @@
 #include "core/file_path.h"
 
+#include <fmt/format.h>
+#include <unistd.h>
+
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
@@ -27,6 +30,13 @@ std::string read_file(const std::string& path) {
   in.seekg(0);
   if (!in.read(text.data(), std::streamsize(size))) fail("the read stopped early");
   return text;
+}
+
+std::string temporary_path(const std::string& path) {
+  std::filesystem::path p(path);
+  return (p.parent_path() /
+          fmt::format("{}.tmp-{}{}", p.stem().string(), getpid(), p.extension().string()))
+      .string();
 }
 
 }  // namespace entropic

@@ -1,5 +1,6 @@
 // File names in scene files resolve against the main scene file's folder, as in pbrt-v4; input
-// files are read whole, with one message for each way that can fail.
+// files are read whole, with one message for each way that can fail; and output files are
+// written under temporary names before they are renamed.
 #pragma once
 
 #include <stdexcept>
@@ -19,5 +20,9 @@ class FileReadError : public std::runtime_error {
 
 // The whole contents of the file in one read (scene and mesh files run to gigabytes).
 std::string read_file(const std::string& path);
+
+// "dir/stem.tmp-<pid>.ext" for "dir/stem.ext": in the same folder, so that renaming it onto
+// `path` is atomic, and with the extension last, for libraries that pick the format by it.
+std::string temporary_path(const std::string& path);
 
 }  // namespace entropic

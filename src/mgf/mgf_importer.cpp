@@ -1,19 +1,14 @@
 #include "mgf/mgf_importer.h"
 
-#include <cmath>
+#include <fmt/format.h>
 
+#include <atomic>
+
+#include "mgf/mgf_exposure.h"
+#include "mgf/mgf_view.h"
 #include "parser/scene_importer.h"
 
 namespace entropic {
-
-ImportOptions::LookAt default_mgf_view(const Bounds3& bounds, float fov) {
-  Point3 c;
-  float r;
-  bounds.bounding_sphere(&c, &r);
-  if (bounds.empty()) c = Point3(), r = 1;
-  float distance = std::max(r, 1e-3f) / std::sin(radians(fov / 2)) * 1.05f;
-  return {c + normalize(Vec3(1, -2, 1)) * distance, c, Vec3(0, 0, 1)};
-}
 
 void emit_mgf_camera(const ImportOptions::LookAt& v, float fov, ParserTarget& target,
                      const FileLoc& loc) {
@@ -27,14 +22,17 @@ void emit_mgf_camera(const ImportOptions::LookAt& v, float fov, ParserTarget& ta
                 loc);
 }
 
-void emit_mgf_scene(const MgfScene& scene, ParserTarget& target) {
+void emit_mgf_scene(const MgfScene& scene, bool onesided, ParserTarget& target) {
   for (const MgfMesh& mesh : scene.meshes) {
     const FileLoc& loc = mesh.loc;
     const MgfMaterial& m = scene.materials[size_t(mesh.material)];
     target.attribute_begin(loc);
     if (auto emission = map_mgf_emission(m, loc))
       target.area_light_source("diffuse", std::move(*emission), loc);
-    MappedMaterial mapped = map_mgf_material(m, loc);
+    // Process-wide numbers keep the parts of several MGF files in one scene apart.
+    static std::atomic<int> materials{0};
+    MappedMaterial mapped = map_mgf_material(m, fmt::format("mgf-{}", materials++), loc);
+    for (auto& part : mapped.parts) target.make_named_material(part.name, std::move(part.params), loc);
     target.material(mapped.type, std::move(mapped.params), loc);
     std::vector<Parameter> params;
     Parameter p{ParamType::Point3, "P", {}, {}, {}, loc, false};
@@ -51,7 +49,7 @@ void emit_mgf_scene(const MgfScene& scene, ParserTarget& target) {
                                std::vector<double>(mesh.indices.begin(), mesh.indices.end()),
                                {}, {}, loc, false});
     // `sides 1`: invisible from the back (entropic's "onesided" shape parameter).
-    if (m.sides == 1)
+    if (m.sides == 1 || onesided)
       params.push_back(Parameter{ParamType::Bool, "onesided", {}, {}, {true}, loc, false});
     target.shape("trianglemesh", ParamDict(std::move(params), loc), loc);
     target.attribute_end(loc);
@@ -62,15 +60,24 @@ void import_mgf(const std::string& path, ParserTarget& target, const FileLoc& lo
                 const ImportOptions& options) {
   MgfOptions mgf;
   if (options.curve_divisions) mgf.divisions = *options.curve_divisions;
+  mgf.strict = options.strict;
   MgfScene scene = read_mgf_file(path, loc, mgf);
-  if (loc.line == 0 && !loc.file) {  // the main file: it needs a camera and a world
+  if (loc.line == 0 && !loc.file) {  // the main file: it needs a camera, a film and a world
     FileLoc at{source_file(path), 0, 0};
     float fov = options.fov.value_or(45);
-    emit_mgf_camera(options.look_at ? *options.look_at : default_mgf_view(scene.bounds, fov), fov,
+    emit_mgf_camera(options.look_at ? *options.look_at : default_mgf_view(scene, fov), fov,
                     target, at);
+    std::optional<double> iso = mgf_auto_iso(scene);
+    std::vector<Parameter> film;
+    if (iso) film.push_back(Parameter{ParamType::Float, "iso", {*iso}, {}, {}, at, false});
+    target.film("rgb", ParamDict(std::move(film), at), at);
+    if (scene.meshes.empty())
+      warn(at, "the MGF scene has no geometry: the image will be black");
+    else if (!iso)
+      warn(at, "the MGF scene has no emitter (no material with 'ed' > 0): the image will be black");
     target.world_begin(at);
   }
-  emit_mgf_scene(scene, target);
+  emit_mgf_scene(scene, options.onesided, target);
 }
 
 namespace {

@@ -18,7 +18,9 @@ std::vector<MgfLine> split_mgf_lines(const std::string& text) {
     current = MgfLine{};
     current.number = physical;
   };
-  for (size_t i = 0; i < text.size(); ++i) {
+  // A UTF-8 byte-order mark, which some editors write, is not part of the first line.
+  size_t start = text.starts_with("\xEF\xBB\xBF") ? 3 : 0;
+  for (size_t i = start; i < text.size(); ++i) {
     char c = text[i];
     bool newline = c == '\n' || c == '\r';
     if (c == '\\') {

@@ -11,8 +11,15 @@
 
 namespace entropic {
 
+// At most this many facets per quarter circle: a sphere is then about a million triangles,
+// and 10^5 (asked for by mistake) would be 10^11.
+constexpr int kMaxMgfDivisions = 256;
+
 struct MgfOptions {
   int divisions = 5;  // facets per quarter circle of curved primitives (reference default 5)
+  // Unknown entities and impossible chromaticities are errors instead of warnings (the
+  // reference parser and RenderPark warn and go on).
+  bool strict = false;
 };
 
 struct MgfMesh {
