@@ -9,11 +9,12 @@ namespace entropic {
 
 namespace {
 
+// A number, or "inf" (as scene files allow, e.g. "float threshold" inf); never NaN.
 std::optional<double> parse_number(const std::string& text) {
   double v = 0;
   const char* end = text.data() + text.size();
   auto [ptr, ec] = std::from_chars(text.data(), end, v);
-  if (ec != std::errc() || ptr != end || !std::isfinite(v)) return std::nullopt;
+  if (ec != std::errc() || ptr != end || std::isnan(v)) return std::nullopt;
   return v;
 }
 

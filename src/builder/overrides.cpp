@@ -94,8 +94,16 @@ float requested_samples(const SceneEntity& sampler) {
   return float(int_param(sampler.params, "pixelsamples", kDefaultSpp));
 }
 
+// Samplers whose every prefix of pixel samples is well distributed, so that a pixel that stops
+// early still has stratified samples (a permuted stratified grid's prefix is random).
+bool prefix_stratified(const std::string& sampler) {
+  const std::string name = canonical_sampler(sampler);
+  return name == "sobol" || name == "halton";
+}
+
 // --sampler: keep the parameters the new plugin declares with the same type, and the count.
-// A sampler that wraps a base sampler (adaptive) gets the old one as its base.
+// A sampler that wraps a base sampler (adaptive) gets the old one as its base if the old one
+// is prefix-stratified; otherwise the wrapper's default base (sobol) stays.
 void switch_sampler(SceneEntity& sampler, const std::string& name) {
   FileLoc cli;
   const PluginInfo* info = sampler_registry().info(name);
@@ -107,7 +115,7 @@ void switch_sampler(SceneEntity& sampler, const std::string& name) {
   sampler.params = declared_params(sampler.params, info);
   sampler.name = name;
   if (spp > 0) set_spp(sampler, spp);
-  if (!old_name.empty() && declared_param(info, "base") && !is_adaptive(old_name))
+  if (!old_name.empty() && declared_param(info, "base") && prefix_stratified(old_name))
     sampler.params.set_string("base", old_name);
 }
 
@@ -151,8 +159,8 @@ void apply_sampler_overrides(SceneEntity& sampler, const SceneOverrides& o) {
   if (o.threshold && o.spp)
     throw_error(cli, "--threshold and --spp exclude each other (--spp sets the adaptive "
                 "sampler's targetspp)");
-  if (o.threshold && !(*o.threshold >= 0 && std::isfinite(*o.threshold)))
-    throw_error(cli, "--threshold must be a finite number >= 0");
+  if (o.threshold && !(*o.threshold > 0))
+    throw_error(cli, "--threshold must be positive (inf: never refine)");
   if (o.targetspp && !(*o.targetspp >= 1 && std::isfinite(*o.targetspp)))
     throw_error(cli, "--targetspp must be at least 1");
 

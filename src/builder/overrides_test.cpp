@@ -93,11 +93,37 @@ TEST(Overrides, AdaptiveSamplerWrapsTheOldOneAndTargetsItsCount) {
   o.sampler = "adaptive";
   apply_overrides(d, o);
   expect_number(d.sampler, "targetspp", ParamType::Float, 64);
-  expect_string(d.sampler, "base", "stratified");
+  // A permuted stratified grid is not stratified in its prefixes, so the adaptive sampler
+  // keeps its own base (sobol) instead.
+  EXPECT_FALSE(d.sampler.params.has("base"));
   expect_number(d.sampler, "seed", ParamType::Integer, 3);
   EXPECT_FALSE(d.sampler.params.has("xsamples"));
   EXPECT_EQ(requested_spp(d), 64);
   expect_builds(d);
+
+  SceneDescription halton = scene_with("Sampler \"halton\" \"integer pixelsamples\" 16");
+  apply_overrides(halton, o);
+  expect_string(halton.sampler, "base", "halton");
+  expect_builds(halton);
+}
+
+TEST(Overrides, InfiniteThresholdIsAccepted) {
+  SceneDescription d = scene_with("Sampler \"adaptive\"");
+  SceneOverrides o;
+  o.threshold = kInfinity;
+  apply_overrides(d, o);
+  expect_number(d.sampler, "threshold", ParamType::Float, kInfinity);
+  expect_builds(d);
+  SceneOverrides zero;
+  zero.threshold = 0.0f;
+  EXPECT_EQ(error_of(d, zero),
+            "<command line>: error: --threshold must be positive (inf: never refine)");
+  // --param takes inf for a float too.
+  SceneDescription p = scene_with("Sampler \"adaptive\"");
+  SceneOverrides param;
+  param.params = {{"float threshold", {"inf"}}};
+  apply_overrides(p, param);
+  expect_number(p.sampler, "threshold", ParamType::Float, kInfinity);
 }
 
 TEST(Overrides, FromAdaptiveTheTargetBecomesTheCount) {
@@ -197,6 +223,8 @@ TEST(Overrides, BadParamsAreErrors) {
             "<command line>: error: --param \"integer n\": '3000000000' is not an integer");
   EXPECT_EQ(error("float x", {"0.1x"}),
             "<command line>: error: --param \"float x\": '0.1x' is not a number");
+  EXPECT_EQ(error("integer n", {"inf"}),
+            "<command line>: error: --param \"integer n\": 'inf' is not an integer");
   EXPECT_EQ(error("float x", {"nan"}),
             "<command line>: error: --param \"float x\": 'nan' is not a number");
   EXPECT_EQ(error("bool b", {"yes"}),

@@ -35,13 +35,19 @@ NodeInfo node_info(const NodeSummary& summary, int level);
 
 class Criterion {
  public:
-  Criterion(float epsilon, Quantities quantities) : epsilon_(epsilon), quantities_(quantities) {}
+  // `count_power`: the value falls as n^-count_power with the sample count n at a fixed spread
+  // of the samples (1 for the (1/n)-weighted divergences, 1/2 for ct's standard error, 0 for
+  // the contrasts), so that the display preset can take the spread out of it
+  // (integrators/display_priority.h).
+  Criterion(float epsilon, Quantities quantities, float count_power = 0)
+      : epsilon_(epsilon), quantities_(quantities), count_power_(count_power) {}
   virtual ~Criterion() = default;
 
   // The statistics summaries must accumulate for this criterion.
   Quantities quantities() const { return quantities_; }
   // The threshold of the criterion's "epsilon" parameter.
   float epsilon() const { return epsilon_; }
+  float count_power() const { return count_power_; }
 
   // The refinement value of a node. A node with fewer than two kept samples cannot show any
   // contrast (log 1 = 0, no sample variance): its value is 0, i.e. stop. The schemes always
@@ -62,6 +68,7 @@ class Criterion {
 
   float epsilon_;
   Quantities quantities_;
+  float count_power_;
 };
 
 struct CriterionContext {};

@@ -28,7 +28,8 @@ namespace {
 class ConfidenceTest final : public Criterion {
  public:
   ConfidenceTest(float tolerance, double probability, Channels channels)
-      : Criterion(tolerance, channels == Channels::RGB ? kChannelStats : kLuminanceStats),
+      : Criterion(tolerance, channels == Channels::RGB ? kChannelStats : kLuminanceStats,
+                  0.5f),
         probability_(probability),
         channels_(channels) {
     // Quantiles are costly (an inverse incomplete beta), so the common counts are tabulated.

@@ -14,7 +14,7 @@ namespace {
 class DivergenceCriterion final : public Criterion {
  public:
   DivergenceCriterion(float epsilon, UniformDivergence divergence, bool square_root)
-      : Criterion(epsilon, kLuminanceStats), divergence_(divergence), square_root_(square_root) {}
+      : Criterion(epsilon, kLuminanceStats, 1), divergence_(divergence), square_root_(square_root) {}
 
  private:
   float value(const NodeSummary& s, const NodeInfo&) const override {

@@ -46,6 +46,12 @@ float srgb_encode(float linear) {
   return 1.055f * std::pow(linear, 1 / 2.4f) - 0.055f;
 }
 
+float srgb_encode_slope(float linear) {
+  if (!(linear > 0)) return 0;
+  if (linear <= 0.0031308f) return 12.92f;
+  return 1.055f / 2.4f * std::pow(linear, 1 / 2.4f - 1);
+}
+
 float srgb_decode(float encoded) {
   if (encoded <= 0.04045f) return encoded / 12.92f;
   return std::pow((encoded + 0.055f) / 1.055f, 2.4f);

@@ -41,6 +41,8 @@ class Image {
 // sRGB transfer function (IEC 61966-2-1) between linear values and display-encoded [0,1].
 float srgb_encode(float linear);
 float srgb_decode(float encoded);
+// d srgb_encode / d linear: how much a linear error moves the displayed value (0 for <= 0).
+float srgb_encode_slope(float linear);
 // The 8-bit display value of a linear value: sRGB-encoded, clamped to [0,1], rounded (NaN -> 0).
 uint8_t to_display_8bit(float linear);
 

@@ -42,6 +42,17 @@ TEST(Srgb, KnownPoints) {
   EXPECT_NEAR(srgb_encode(1.0f), 1.0f, 1e-6f);
 }
 
+TEST(Srgb, Slope) {
+  EXPECT_EQ(srgb_encode_slope(0.001f), 12.92f);  // the linear segment
+  EXPECT_EQ(srgb_encode_slope(0.0f), 0.0f);
+  // (1.055 / 2.4) * 0.5^(1/2.4 - 1) = 0.439583... * 1.498307... = 0.658631...
+  EXPECT_NEAR(srgb_encode_slope(0.5f), 0.658631f, 1e-5f);
+  // Against a central difference of srgb_encode.
+  const float h = 1e-3f;
+  EXPECT_NEAR(srgb_encode_slope(0.2f), (srgb_encode(0.2f + h) - srgb_encode(0.2f - h)) / (2 * h),
+              1e-3f);
+}
+
 TEST(Srgb, RoundTrip) {
   for (int i = 0; i <= 1000; ++i) {
     float v = i / 1000.0f;

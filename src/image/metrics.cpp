@@ -33,10 +33,12 @@ double psnr_8bit(double rmse) { return 20 * std::log10(255 / rmse); }
 ImageMetrics compare_images(const Image& reference, const Image& test) {
   check_same_size(reference, test);
   int64_t squared_8bit[3] = {0, 0, 0};  // integer sums are exact
-  double linear = 0, relative = 0;
+  double linear = 0, relative = 0, reference_y = 0, test_y = 0;
   for (int y = 0; y < reference.height(); ++y)
     for (int x = 0; x < reference.width(); ++x) {
       RGB r = reference.rgb_at(x, y), t = test.rgb_at(x, y);
+      reference_y += r.luminance();
+      test_y += t.luminance();
       for (int c = 0; c < 3; ++c) {
         int d = display_difference(r, t, c);
         squared_8bit[c] += d * d;
@@ -54,6 +56,7 @@ ImageMetrics compare_images(const Image& reference, const Image& test) {
   m.psnr_p = psnr_8bit(m.rmse_p);
   m.mse_linear = linear / (3 * pixels);
   m.mse_relative = relative / (3 * pixels);
+  m.mean_bias = test_y / reference_y - 1;
   return m;
 }
 
@@ -87,9 +90,10 @@ std::string format_metrics(const ImageMetrics& m) {
       "PSNRp         {:.4f} dB\n"
       "MSE R G B     {:.6f} {:.6f} {:.6f}  (8-bit)\n"
       "MSE linear    {:.6e}\n"
-      "MSE relative  {:.6e}  (epsilon {})\n",
+      "MSE relative  {:.6e}  (epsilon {})\n"
+      "mean bias     {:+.4f}%  (mean luminance against the reference)\n",
       m.rmse_a, m.rmse_p, m.psnr_a, m.psnr_p, m.mse[0], m.mse[1], m.mse[2], m.mse_linear,
-      m.mse_relative, kRelativeMseEpsilon);
+      m.mse_relative, kRelativeMseEpsilon, 100 * m.mean_bias);
 }
 
 namespace {
@@ -100,11 +104,11 @@ std::string format_metrics_json(const ImageMetrics& m) {
   return fmt::format(
       "{{\"rmse_a\": {}, \"rmse_p\": {}, \"psnr_a\": {}, \"psnr_p\": {}, \"mse_r\": {}, "
       "\"mse_g\": {}, \"mse_b\": {}, \"mse_linear\": {}, \"mse_relative\": {}, "
-      "\"relative_epsilon\": {}}}",
+      "\"relative_epsilon\": {}, \"mean_bias\": {}}}",
       json_number(m.rmse_a), json_number(m.rmse_p), json_number(m.psnr_a),
       json_number(m.psnr_p), json_number(m.mse[0]), json_number(m.mse[1]),
       json_number(m.mse[2]), json_number(m.mse_linear), json_number(m.mse_relative),
-      json_number(kRelativeMseEpsilon));
+      json_number(kRelativeMseEpsilon), json_number(m.mean_bias));
 }
 
 }  // namespace entropic

@@ -23,6 +23,9 @@ struct ImageMetrics {
   // On the linear values, averaged over pixels and the three colour channels.
   double mse_linear = 0;
   double mse_relative = 0;
+  // The test image's mean luminance (Y = .2126 R + .7152 G + .0722 B, linear) over the
+  // reference's, minus 1: the signed bias of a renderer that should converge to the reference.
+  double mean_bias = 0;
 };
 
 // Compares the colour channels (grey for one-channel images) of `test` against `reference`.

@@ -46,6 +46,9 @@ TEST(Metrics, LinearAndRelativeMse) {
   ImageMetrics m = compare_images(ref, test);
   EXPECT_NEAR(m.mse_linear, 0.10416666666666667, 1e-12);
   EXPECT_NEAR(m.mse_relative, 0.16263645595328763, 1e-12);
+  // Luminance .2126 * .5 + .7152 * .25 + .0722 = .3573 against .2126 * .75 + .7152 * .25 +
+  // .0722 * .5 = .37435: the test is 4.77% brighter.
+  EXPECT_NEAR(m.mean_bias, 0.37435 / 0.3573 - 1, 1e-6);
 }
 
 TEST(Metrics, IdenticalImagesHaveInfinitePsnr) {

@@ -11,6 +11,7 @@
 #include "core/progress.h"
 #include "criteria/contrast.h"
 #include "criteria/entropy.h"
+#include "integrators/display_priority.h"
 #include "scene/scene.h"
 
 namespace entropic {
@@ -80,7 +81,11 @@ class AdaptiveRenderer {
         bounds_(film_.pixel_bounds()),
         width_(bounds_.width()),
         pixel_count_(int(bounds_.area())),
-        quantities_(s.criterion->quantities() | kChannelStats | kGeometryStats),
+        maps_(film_.settings().write_maps),
+        display_(s.preset == AdaptivePreset::Display && s.scheme == AdaptiveScheme::Batch),
+        quantities_(s.criterion->quantities() |
+                    (maps_ ? kChannelStats | kGeometryStats : kNoQuantities) |
+                    (display_ ? kLuminanceStats : kNoQuantities)),
         workers_([&] { return Worker{scene.sampler->clone(), ScratchBuffer(), {}, 0, 0, 0, {}}; }),
         progress_(budget(), "render", options.quiet) {}
 
@@ -137,11 +142,14 @@ class AdaptiveRenderer {
   const AdaptiveSampling& s_;
   const Bounds2i bounds_;
   const int width_, pixel_count_;
+  const bool maps_;     // the film writes the maps: keep the statistics they need
+  const bool display_;  // rank by DisplayPriority instead of the criterion's value
   const Quantities quantities_;
   tbb::enumerable_thread_specific<Worker> workers_;
   ProgressReporter progress_;
   std::vector<int> spp_;  // per pixel
   std::vector<PixelState> states_;  // batch, supersample
+  std::unique_ptr<DisplayPriority> priority_;  // display_ only
 };
 
 CriterionSample AdaptiveRenderer::shade(Worker& w, Point2 p_film) const {
@@ -174,6 +182,7 @@ void AdaptiveRenderer::parallel(const std::vector<int>& items, F f) {
 
 void AdaptiveRenderer::write_maps(Point2i pixel, const NodeSummary& summary, int spp,
                                   float contrast) {
+  if (!maps_) return;
   film_.set_channel(pixel, 0, float(spp));
   film_.set_channel(pixel, 1, contrast);
   film_.set_channel(pixel, 2, float(colour_quality(summary.channels(), kMitchellWeights)));
@@ -195,6 +204,7 @@ void AdaptiveRenderer::add_samples(Worker& w, int i, int count) {
     st.summary.add(cs);
   }
   st.value = evaluate(w, st.summary, 1);
+  if (display_) priority_->record(i, st.value, st.spp, st.summary.luminance());
   progress_.update(count);
 }
 
@@ -217,21 +227,26 @@ void AdaptiveRenderer::run_batch() {
   long long spent = (long long)pixel_count_ * s_.initial_samples;
   const long long total = budget();
   const bool budgeted = s_.target_spp > 0;
-  // The pixels that may get more samples, and every pixel's value, kept up to date after each
-  // round for the pixels it sampled (a scan of all pixel states per round would be serial
-  // work that grows with the image). With a budget, the candidates' order is arbitrary: the
+  // Every pixel's ranking value, kept up to date after each round for the pixels it sampled
+  // and, under the display preset, their neighbours (a scan of all pixel states per round
+  // would be serial work that grows with the image).
+  std::vector<float> values(static_cast<size_t>(pixel_count_));
+  auto update = [&](int i) {
+    const PixelState& st = states_[size_t(i)];
+    values[size_t(i)] = display_ ? priority_->priority(i, st.spp) : st.value;
+  };
+  for (int i = 0; i < pixel_count_; ++i) update(i);
+  // The pixels that may get more samples. With a budget, their order is arbitrary: the
   // priority is a total order, so the chosen pixels, and the image, do not depend on it.
-  auto wants = [&](const PixelState& st) {
-    return (budgeted || st.value >= s_.epsilon) && st.spp < s_.max_spp;
+  auto wants = [&](int i) {
+    return (budgeted || values[size_t(i)] >= s_.epsilon) && states_[size_t(i)].spp < s_.max_spp;
   };
   std::vector<int> candidates;
-  std::vector<float> values(static_cast<size_t>(pixel_count_));
-  for (int i = 0; i < pixel_count_; ++i) {
-    values[size_t(i)] = states_[size_t(i)].value;
-    if (wants(states_[size_t(i)])) candidates.push_back(i);
-  }
-  std::vector<int> round;
+  for (int i = 0; i < pixel_count_; ++i)
+    if (wants(i)) candidates.push_back(i);
+  std::vector<int> round, touched;
   std::vector<int> counts(size_t(pixel_count_), 0);
+  std::vector<char> is_touched(size_t(pixel_count_), 0);
   for (;;) {
     size_t k = candidates.size();
     if (budgeted) {
@@ -260,13 +275,19 @@ void AdaptiveRenderer::run_batch() {
     std::erase_if(round, [&](int i) { return counts[size_t(i)] == 0; });
     if (round.empty()) break;
     std::sort(round.begin(), round.end());  // neighbours together, for coherent rays
-    parallel(round, [&](Worker& w, int i) {
-      add_samples(w, i, counts[size_t(i)]);
-      values[size_t(i)] = states_[size_t(i)].value;
-    });
-    std::erase_if(candidates, [&](int i) { return !wants(states_[size_t(i)]); });
+    parallel(round, [&](Worker& w, int i) { add_samples(w, i, counts[size_t(i)]); });
+    touched.clear();
+    for (int i : round) {
+      auto touch = [&](int j) {
+        if (!is_touched[size_t(j)]) is_touched[size_t(j)] = 1, touched.push_back(j);
+      };
+      if (display_) priority_->for_neighbourhood(i, touch);
+      else touch(i);
+    }
+    for (int j : touched) update(j), is_touched[size_t(j)] = 0;
+    std::erase_if(candidates, [&](int i) { return !wants(i); });
   }
-  finish_summaries([&](int i) { return states_[size_t(i)].value; });
+  finish_summaries([&](int i) { return values[size_t(i)]; });
 }
 
 // Shares `extra` samples in proportion to the weights, at most `cap` per pixel (the excess of
@@ -423,9 +444,10 @@ void AdaptiveRenderer::finish_tree(Worker& w, int i, const PixelTree& tree) {
   const Point2i pixel = pixel_of(i);
   const int spp = int(tree.samples.size());
   film_.set_pixel(pixel, value, spp);
+  spp_[size_t(i)] = spp;
+  if (!maps_) return;
   NodeSummary all_samples(quantities_);
   for (const CriterionSample& cs : tree.samples) all_samples.add(cs);
-  spp_[size_t(i)] = spp;
   write_maps(pixel, all_samples, spp, evaluate(w, all_samples, 1));
 }
 
@@ -517,7 +539,11 @@ void AdaptiveRenderer::run_tree_budget() {
 }
 
 RenderStats AdaptiveRenderer::run() {
-  film_.add_channels({"spp", "contrast", "Qc", "Qg"});
+  if (maps_) film_.add_channels({"spp", "contrast", "Qc", "Qg"});
+  if (display_)
+    priority_ = std::make_unique<DisplayPriority>(bounds_.width(), bounds_.height(),
+                                                  film_.settings().scale,
+                                                  s_.criterion->count_power());
   spp_.assign(size_t(pixel_count_), 0);
   switch (s_.scheme) {
     case AdaptiveScheme::Batch: run_batch(); break;

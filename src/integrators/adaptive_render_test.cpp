@@ -18,15 +18,19 @@ constexpr int kEdgeColumn = 8;
 
 class EdgeIntegrator final : public RayIntegrator {
  public:
+  explicit EdgeIntegrator(RGB bright = RGB(1, 0.8f, 0.6f)) : bright_(bright) {}
   RGB Li(const Scene&, const Ray& ray, Sampler&, ScratchBuffer&, RayCounters& counters,
          FirstHit* first_hit) const override {
     ++counters.rays;
     if (first_hit) *first_hit = FirstHit{2, 1};
-    return ray.o.x > 0.05f ? RGB(1, 0.8f, 0.6f) : RGB(0.1f);
+    return ray.o.x > 0.05f ? bright_ : RGB(0.1f);
   }
 
  protected:
   void prepare(const Scene&) override {}
+
+ private:
+  RGB bright_;
 };
 
 FileLoc loc() { return test_file_loc("s.pbrt", 3, 1); }
@@ -45,7 +49,10 @@ Scene make_scene(const std::string& sampler, std::vector<Parameter> sampler_para
   Scene scene;
   scene.filter = filter_registry().create("box", ParamDict({}, loc()), FilterContext{}, loc());
   scene.film = film_registry().create(
-      "rgb", ParamDict({int_param("xresolution", kRes), int_param("yresolution", kRes)}, loc()),
+      "rgb",
+      ParamDict({int_param("xresolution", kRes), int_param("yresolution", kRes),
+                 bool_param("writemaps", true)},
+                loc()),
       FilmContext{scene.filter}, loc());
   scene.camera = camera_registry().create("orthographic", ParamDict({}, loc()),
                                           CameraContext{Transform(), {kRes, kRes}}, loc());
@@ -54,8 +61,8 @@ Scene make_scene(const std::string& sampler, std::vector<Parameter> sampler_para
   return scene;
 }
 
-RenderStats render(Scene& scene, int threads = 1) {
-  EdgeIntegrator integrator;
+RenderStats render(Scene& scene, int threads = 1, RGB bright = RGB(1, 0.8f, 0.6f)) {
+  EdgeIntegrator integrator(bright);
   tbb::task_arena arena(threads);
   RenderStats stats;
   arena.execute([&] { stats = integrator.render(scene, RenderOptions{true}); });
@@ -93,7 +100,7 @@ TEST(AdaptiveRender, InfiniteThresholdEqualsUniformSamplingBitwise) {
 
 TEST(AdaptiveRender, BatchRefinesTheEdgeOnly) {
   Scene scene = make_scene("adaptive", {float_param("threshold", 1e-4f),
-                                        int_param("maxspp", 64)});
+                                        int_param("maxspp", 64), string_param("preset", "thesis")});
   RenderStats stats = render(scene);
   const Film& film = *scene.film;
   long long total = check_spp_map(film);
@@ -114,7 +121,8 @@ TEST(AdaptiveRender, BatchRefinesTheEdgeOnly) {
 }
 
 TEST(AdaptiveRender, BatchTargetSppIsReachedAndDeterministic) {
-  std::vector<Parameter> params{float_param("targetspp", 12), int_param("maxspp", 256)};
+  std::vector<Parameter> params{float_param("targetspp", 12), int_param("maxspp", 256),
+                                string_param("preset", "thesis")};
   Scene one = make_scene("adaptive", params), two = make_scene("adaptive", params);
   RenderStats s1 = render(one, 1), s2 = render(two, 2);
   EXPECT_NEAR(s1.avg_spp, 12, 12 * 0.02);
@@ -127,6 +135,61 @@ TEST(AdaptiveRender, BatchTargetSppIsReachedAndDeterministic) {
       EXPECT_EQ(one.film->pixel_samples({x, y}), two.film->pixel_samples({x, y}));
     }
   EXPECT_EQ(s1.camera_samples, s2.camera_samples);
+}
+
+// The display preset pools each pixel's neighbourhood: the edge column and the columns on
+// either side of it are refined (16 first samples, batches of 8), every other pixel is flat
+// and so is its neighbourhood.
+TEST(AdaptiveRender, DisplayPresetRefinesTheEdgeAndItsNeighbours) {
+  Scene scene = make_scene("adaptive", {float_param("threshold", 1e-6f), int_param("maxspp", 64)});
+  RenderStats stats = render(scene);
+  EXPECT_EQ(uint64_t(check_spp_map(*scene.film)), stats.camera_samples);
+  for (int y = 0; y < kRes; ++y)
+    for (int x = 0; x < kRes; ++x) {
+      long long n = scene.film->pixel_samples({x, y});
+      if (std::abs(x - kEdgeColumn) <= 1) EXPECT_EQ(n, 64) << x << " " << y;
+      else EXPECT_EQ(n, 16) << x << " " << y;
+    }
+  // The contrast map holds the priority the pixel ended with; flat neighbourhoods have none.
+  EXPECT_GT(scene.film->channel({kEdgeColumn - 1, 3}, 1), 0);
+  EXPECT_EQ(scene.film->channel({2, 3}, 1), 0);
+}
+
+// A pixel that shows as white whatever its noise gets nothing: with the bright side at 4, the
+// edge pixels' robust mean luminance (about 0.6 * 4) is above white, so no pixel is refined.
+TEST(AdaptiveRender, DisplayPresetSpendsNothingOnWhitePixels) {
+  Scene scene = make_scene("adaptive", {float_param("threshold", 1e-6f)});
+  RenderStats stats = render(scene, 1, RGB(4));
+  EXPECT_EQ(stats.max_spp, 16u);
+}
+
+TEST(AdaptiveRender, DisplayPresetTargetIsExactAndDeterministic) {
+  std::vector<Parameter> params{float_param("targetspp", 24)};
+  Scene one = make_scene("adaptive", params), two = make_scene("adaptive", params);
+  RenderStats s1 = render(one, 1), s2 = render(two, 2);
+  EXPECT_EQ(s1.camera_samples, 24u * kRes * kRes);
+  // 8 first samples (the power of two nearest 24 / 4, raised to 8), batches of 4: the budget
+  // goes to the edge and its neighbours first.
+  EXPECT_EQ(s1.min_spp, 8u);
+  EXPECT_GT(one.film->pixel_samples({kEdgeColumn, 0}), one.film->pixel_samples({0, 0}));
+  for (int y = 0; y < kRes; ++y)
+    for (int x = 0; x < kRes; ++x) {
+      EXPECT_EQ(one.film->pixel_samples({x, y}), two.film->pixel_samples({x, y}));
+      EXPECT_EQ(one.film->pixel_rgb({x, y}).r, two.film->pixel_rgb({x, y}).r);
+    }
+  EXPECT_EQ(s2.camera_samples, s1.camera_samples);
+}
+
+// Without writemaps the film gets no extra channels (and the loop keeps no statistics for
+// them).
+TEST(AdaptiveRender, MapsOnlyWhenAsked) {
+  Scene scene = make_scene("adaptive", {float_param("targetspp", 24)});
+  FilmSettings settings = scene.film->settings();
+  settings.write_maps = false;
+  scene.film = std::make_shared<Film>(settings, scene.filter);
+  RenderStats stats = render(scene);
+  EXPECT_TRUE(scene.film->extra_channels().empty());
+  EXPECT_EQ(stats.camera_samples, 24u * kRes * kRes);
 }
 
 TEST(AdaptiveRender, SupersampleSharesTheBudgetByContrast) {

@@ -5,6 +5,7 @@
 // each pixel gets (integrators/adaptive_render.h). Every parameter not declared here is passed
 // to the criterion, so `"float delta" 0.9` reaches "ec" and a misspelt one is reported by the
 // criterion registry with the criterion's valid parameters.
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -73,20 +74,42 @@ std::shared_ptr<Sampler> make_base(const std::string& name, int max_spp, int see
 constexpr Choice<AdaptiveScheme> kSchemes[] = {{"batch", AdaptiveScheme::Batch},
                                                {"tree", AdaptiveScheme::Tree},
                                                {"supersample", AdaptiveScheme::Supersample}};
+constexpr Choice<AdaptivePreset> kPresets[] = {{"display", AdaptivePreset::Display},
+                                               {"thesis", AdaptivePreset::Thesis}};
 constexpr const char* kBases[] = {"sobol", "stratified", "halton", "independent"};
+
+// The display preset's threshold on its priority (display sigma / n): a pixel whose displayed
+// samples spread by sigma = 0.05 stops at 100 samples.
+constexpr float kDisplayEpsilon = 5e-4f;
+
+// The display preset's first samples of a pixel: the power of two nearest to a quarter of
+// the target (16 for 60 spp, 64 for 240), within [8, 64] and at most the target; 16 without
+// a target. A quarter gives the pooled spreads enough samples to rank on while leaving three
+// quarters of the budget to share; a power of two keeps sobol's prefix stratified, and so do
+// batches of half of it.
+int display_initial_samples(float target_spp) {
+  if (!(target_spp > 0)) return 16;
+  const int pow2 = 1 << std::clamp(int(std::lround(std::log2(target_spp / 4))), 3, 6);
+  return std::max(2, std::min(pow2, int(target_spp)));
+}
 
 std::shared_ptr<Sampler> create_adaptive(const ParamDict& params, const SamplerContext& ctx) {
   auto s = std::make_shared<AdaptiveSampling>();
+  s->preset = read_choice(params, "preset", "display", kPresets);
+  const bool display = s->preset == AdaptivePreset::Display;
   s->scheme = read_choice(params, "scheme", "batch", kSchemes);
   const std::string base = kBases[read_choice_index(params, "base", "sobol", kBases)];
   const int seed = params.get_int("seed", 0);
 
   switch (s->scheme) {
-    case AdaptiveScheme::Batch:
-      s->initial_samples = read_at_least(params, "initialsamples", 8, 2);
-      s->batch_samples = read_at_least(params, "batchsamples", 8, 1);
+    case AdaptiveScheme::Batch: {
+      const int initial = display ? display_initial_samples(params.get_float("targetspp", 0)) : 8;
+      s->initial_samples = read_at_least(params, "initialsamples", initial, 2);
+      s->batch_samples =
+          read_at_least(params, "batchsamples", display ? std::max(1, initial / 2) : 8, 1);
       s->max_spp = read_at_least(params, "maxspp", 512, s->initial_samples);
       break;
+    }
     case AdaptiveScheme::Supersample:
       s->initial_samples = read_at_least(params, "initialsamples", 8, 2);
       s->max_spp = read_at_least(params, "maxspp", 512, s->initial_samples);
@@ -127,12 +150,14 @@ std::shared_ptr<Sampler> create_adaptive(const ParamDict& params, const SamplerC
                   min_spp, s->max_spp, s->target_spp);
   }
 
-  const std::string name = params.get_string("criterion", "hl-sqrt");
+  const std::string name = params.get_string("criterion", display ? "cs-sqrt" : "hl-sqrt");
   const Parameter* criterion_param = params.find("criterion");
   const FileLoc& criterion_loc = criterion_param ? criterion_param->loc : params.loc();
   s->criterion = criterion_registry().create(name, params.take_undeclared(), CriterionContext{},
                                              criterion_loc);
-  s->epsilon = params.get_float("threshold", s->criterion->epsilon());
+  const bool display_batch = display && s->scheme == AdaptiveScheme::Batch;
+  s->epsilon = params.get_float("threshold", display_batch ? kDisplayEpsilon
+                                                           : s->criterion->epsilon());
   if (!(s->epsilon > 0))
     throw_error(threshold ? threshold->loc : params.loc(),
                 "threshold must be positive (inf: never refine), got {}",
@@ -149,19 +174,27 @@ const Registrar kRegistrar(
         "adaptive",
         "samples where a refinement criterion asks (thesis chs. 4, 6); other parameters go to "
         "the criterion",
-        {{"criterion", "string", "hl-sqrt", "refinement criterion (see the criterion plugins)"},
+        {{"preset", "string", "display",
+          "display: the batch scheme ranks pixels by the criterion's spread in display terms, "
+          "pooled over the neighbours, / n; thesis: by the criterion's value, as published"},
+         {"criterion", "string", "",
+          "refinement criterion (see the criterion plugins): cs-sqrt; preset thesis: hl-sqrt"},
          {"scheme", "string", "batch",
           "batch (ch. 6), tree (entropy quadtree, sec. 4.4) or supersample (sec. 4.3)"},
          {"base", "string", "sobol",
           "sampler of the sample values: sobol, stratified, halton or independent"},
-         {"initialsamples", "integer", "8", "batch, supersample: first samples of every pixel"},
-         {"batchsamples", "integer", "8", "batch: samples added per refinement"},
+         {"initialsamples", "integer", "",
+          "batch, supersample: first samples of every pixel, 8; display batch: the power of "
+          "two nearest targetspp / 4 in [8, 64] (16 without a target)"},
+         {"batchsamples", "integer", "",
+          "batch: samples added per refinement, 8; display: initialsamples / 2"},
          {"maxspp", "integer", "512",
           "batch, supersample: most samples of a pixel (tree: nodesamples * 4^(maxdepth-1))"},
          {"maxdepth", "integer", "4", "tree: deepest level (1 = the pixel)"},
          {"nodesamples", "integer", "8", "tree: samples per node N_s^r, a multiple of 4"},
          {"threshold", "float", "",
-          "refine iff criterion value >= threshold; default: the criterion's epsilon"},
+          "refine iff criterion value >= threshold; default: the criterion's epsilon "
+          "(display batch: 5e-4 on display sigma / n)"},
          {"targetspp", "float", "",
           "average samples per pixel to reach (+-2%) instead of a threshold; supersample "
           "default: 4 * initialsamples"},

@@ -16,7 +16,15 @@ enum class AdaptiveScheme {
   Supersample,  // section 4.3: a contrast pass, then the budget in proportion to contrast
 };
 
+// How the batch scheme ranks pixels. The thesis' presets, schemes and criteria reproduce its
+// tables; the display preset is entropic's improvement on top (integrators/display_priority.h).
+enum class AdaptivePreset {
+  Display,  // the criterion's spread in display terms, pooled over the neighbours, / n
+  Thesis,   // the criterion's value as the thesis defines it
+};
+
 struct AdaptiveSampling {
+  AdaptivePreset preset = AdaptivePreset::Display;
   AdaptiveScheme scheme = AdaptiveScheme::Batch;
   std::shared_ptr<const Criterion> criterion;
   // Refine iff the criterion's value >= epsilon; unused when target_spp > 0.

@@ -36,10 +36,12 @@ std::string error_of(std::vector<Parameter> params) {
 
 TEST(AdaptiveSampler, ExposesItsSettingsAndForwardsCriterionParameters) {
   auto s = make({string_param("criterion", "kl", 2), float_param("epsilon", 0.25f, 3),
-                 int_param("batchsamples", 4, 4)});
+                 int_param("batchsamples", 4, 4), string_param("preset", "thesis", 5)});
   const AdaptiveSampling* a = s->adaptive();
   ASSERT_NE(a, nullptr);
+  EXPECT_EQ(a->preset, AdaptivePreset::Thesis);
   EXPECT_EQ(a->scheme, AdaptiveScheme::Batch);
+  EXPECT_EQ(a->initial_samples, 8);
   EXPECT_FLOAT_EQ(a->epsilon, 0.25f);  // the criterion's epsilon is the default threshold
   EXPECT_EQ(a->batch_samples, 4);
   EXPECT_EQ(a->max_spp, 512);
@@ -51,6 +53,37 @@ TEST(AdaptiveSampler, ExposesItsSettingsAndForwardsCriterionParameters) {
   EXPECT_EQ(sampler_registry().create("sobol", ParamDict(), SamplerContext{{4, 4}}, at(1))
                 ->adaptive(),
             nullptr);
+}
+
+// The display preset (the default): cs-sqrt, its own threshold, and first samples and
+// batches from the target (the power of two nearest targetspp / 4 in [8, 64], and half of it).
+TEST(AdaptiveSampler, DisplayPresetTakesItsSamplesFromTheTarget) {
+  auto plain = make({});
+  const AdaptiveSampling* a = plain->adaptive();
+  EXPECT_EQ(a->preset, AdaptivePreset::Display);
+  EXPECT_EQ(a->criterion->count_power(), 1);  // cs-sqrt: (1/n) mean(Y) sqrt(D)
+  EXPECT_FLOAT_EQ(a->epsilon, 5e-4f);
+  EXPECT_EQ(a->initial_samples, 16);
+  EXPECT_EQ(a->batch_samples, 8);
+  auto expect_samples = [](float target, int initial, int batch) {
+    auto s = make({float_param("targetspp", target, 2)});
+    EXPECT_EQ(s->adaptive()->initial_samples, initial) << target;
+    EXPECT_EQ(s->adaptive()->batch_samples, batch) << target;
+  };
+  expect_samples(60, 16, 8);     // 15 -> 16
+  expect_samples(240, 64, 32);   // 60 -> 64
+  expect_samples(500, 64, 32);   // 125 -> 128, capped at 64
+  expect_samples(20, 8, 4);      // 5 -> 4, raised to 8
+  expect_samples(6, 6, 3);       // 8 is more than the target
+  // Given counts win.
+  auto given = make({float_param("targetspp", 60, 2), int_param("initialsamples", 8, 3)});
+  EXPECT_EQ(given->adaptive()->initial_samples, 8);
+  EXPECT_EQ(given->adaptive()->batch_samples, 8);
+  // The other schemes and the thesis preset keep the criterion's own threshold.
+  auto tree = make({string_param("scheme", "tree", 2)});
+  EXPECT_FLOAT_EQ(tree->adaptive()->epsilon, 0.005f);
+  std::string e = error_of({string_param("preset", "fast", 2)});
+  EXPECT_NE(e.find("display, thesis"), std::string::npos) << e;
 }
 
 TEST(AdaptiveSampler, UnknownCriterionListsTheValidOnes) {
@@ -72,7 +105,7 @@ TEST(AdaptiveSampler, RejectsContradictoryOrInvalidSettings) {
             "the threshold (first given at s.pbrt:2:9)");
   EXPECT_EQ(error_of({string_param("scheme", "tree", 2), int_param("nodesamples", 6, 3)}),
             "s.pbrt:3:9: error: nodesamples must be a multiple of 4 (N_r = 4 quadrants), got 6");
-  EXPECT_EQ(error_of({float_param("targetspp", 4, 2)}),
+  EXPECT_EQ(error_of({float_param("targetspp", 4, 2), int_param("initialsamples", 8, 3)}),
             "s.pbrt:2:9: error: targetspp must lie between the 8 samples every pixel gets and "
             "maxspp 512, got 4");
   EXPECT_EQ(error_of({string_param("scheme", "tree", 2), int_param("maxspp", 64, 3)}),

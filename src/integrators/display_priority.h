@@ -1,0 +1,62 @@
+// How the adaptive sampler's display preset (samplers/adaptive_sampling.h) ranks pixels for
+// the next batch: by the error a viewer would see, per sample, falling as 1/n:
+//   priority_i = sqrt(weighted mean over the 3x3 neighbourhood j of spread_j^2) / n_i
+//   spread_j   = slope_j * value_j * n_j^p
+// value_j is the criterion's value of pixel j with its n_j samples and p the criterion's
+// count_power(), so spread_j no longer falls with n (for cs-sqrt it is the standard deviation
+// of the luminance). slope_j is the slope of the film's response (exposure, then sRGB) at the
+// pixel's robust mean luminance, and 0 at or above display white.
+//
+// Why each part:
+//   - 1/n: the next b samples lower a pixel's squared error by sigma^2 b / (n (n + b)), so
+//     giving batches to the highest sigma / n minimises the image's summed squared error
+//     (Neyman allocation); every criterion gets it, so none feeds the same pixels to maxspp.
+//   - slope: images are judged on display values; a linear error in a dark pixel shows more,
+//     and none shows in a pixel that is white anyway (a light seen directly).
+//   - robust mean (without the largest sample): one firefly must not move the slope.
+//   - the neighbours, the pixel itself weighted 1/8 of each of them: a pixel's sample count
+//     then depends little on its own samples, which bounds the bias of stopping on them (Kirk
+//     and Arvo: pixels stopped early are the ones whose samples happened to miss the rare
+//     bright paths), and 8 spread estimates are less noisy than one.
+#pragma once
+
+#include <vector>
+
+#include "criteria/value_stats.h"
+
+namespace entropic {
+
+// The mean without the largest value (the plain mean for fewer than two values).
+double robust_mean(const ValueStats& v);
+
+// d display / d radiance of a film writing `exposure` * L as sRGB, at radiance `luminance`;
+// 0 at or above display white (exposure * luminance >= 1).
+float display_slope(float luminance, float exposure);
+
+class DisplayPriority {
+ public:
+  DisplayPriority(int width, int height, float exposure, float count_power);
+
+  // Records pixel i's criterion value with n samples and its luminance statistics. Different
+  // threads may record different pixels at once.
+  void record(int i, float criterion_value, int n, const ValueStats& luminance);
+  // The priority of pixel i with n samples, from the spreads recorded for its neighbourhood.
+  float priority(int i, int n) const;
+  // Calls f(j) for pixel i and each of its neighbours j inside the image.
+  template <typename F>
+  void for_neighbourhood(int i, F f) const {
+    const int x = i % width_, y = i / width_;
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx) {
+        const int nx = x + dx, ny = y + dy;
+        if (nx >= 0 && nx < width_ && ny >= 0 && ny < height_) f(ny * width_ + nx);
+      }
+  }
+
+ private:
+  int width_, height_;
+  float exposure_, count_power_;
+  std::vector<float> squared_spread_;  // per pixel
+};
+
+}  // namespace entropic
