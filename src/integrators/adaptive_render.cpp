@@ -285,7 +285,9 @@ void AdaptiveRenderer::run_batch() {
       else touch(i);
     }
     for (int j : touched) update(j), is_touched[size_t(j)] = 0;
-    std::erase_if(candidates, [&](int i) { return !wants(i); });
+    // A budget keeps every pixel below maxspp a candidate; a threshold drops the satisfied.
+    if (!budgeted || std::any_of(round.begin(), round.end(), [&](int i) { return !wants(i); }))
+      std::erase_if(candidates, [&](int i) { return !wants(i); });
   }
   finish_summaries([&](int i) { return values[size_t(i)]; });
 }
