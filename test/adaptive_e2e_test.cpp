@@ -75,7 +75,7 @@ std::pair<double, double> outline_and_flat_spp(const Rendered& r) {
 
 TEST(AdaptiveEndToEnd, EveryCriterionMeetsTheTargetAndRefinesTheOutline) {
   for (const char* criterion : {"cc", "ic", "ct", "pv", "ec", "kl", "cs", "hl", "kl-sqrt",
-                                "cs-sqrt", "hl-sqrt"}) {
+                                "cs-sqrt", "hl-sqrt", "cycles"}) {
     Rendered r = render(sphere_scene(std::string("Sampler \"adaptive\" \"string criterion\" \"") +
                                      criterion + "\" \"float targetspp\" [16]"));
     EXPECT_NEAR(r.stats.avg_spp, 16, 16 * 0.02) << criterion;

@@ -152,7 +152,7 @@ CLI::App* add_render_command(CLI::App& app, std::function<int()>& run) {
                   "the new plugin declares with the same type");
   cmd->add_option("--criterion", args->criterion,
                   "adaptive sampler: refinement criterion (cc, ic, ct, pv, ec, kl, cs, hl, "
-                  "kl-sqrt, cs-sqrt, hl-sqrt)");
+                  "kl-sqrt, cs-sqrt, hl-sqrt, cycles)");
   cmd->add_option("--scheme", args->scheme, "adaptive sampler: batch, tree or supersample");
   cmd->add_option("--threshold", args->threshold,
                   "adaptive sampler: refine while the criterion >= X (replaces targetspp)");

@@ -29,6 +29,10 @@ bool NodeSummary::add(const CriterionSample& s) {
   }
   ++count_;
   for (int c = 0; c < 3; ++c) color_sum_[c] += s.color[c];
+  if ((quantities_ & kHalfMean) && count_ % 2 == 0) {
+    ++half_count_;
+    for (int c = 0; c < 3; ++c) half_sum_[c] += s.color[c];
+  }
   if (quantities_ & kChannelStats)
     for (int c = 0; c < 3; ++c) channels_[c].add(s.color[c]);
   if (quantities_ & kLuminanceStats) luminance_.add(s.color.luminance());
@@ -50,8 +54,12 @@ void NodeSummary::merge(const NodeSummary& other) {
     throw std::logic_error("NodeSummary::merge: summaries of different quantities");
   count_ += other.count_;
   dropped_ += other.dropped_;
+  // The merged half is the union of both halves (one sample short of half when both counts
+  // are odd).
+  half_count_ += other.half_count_;
   for (int c = 0; c < 3; ++c) {
     color_sum_[c] += other.color_sum_[c];
+    half_sum_[c] += other.half_sum_[c];
     channels_[c].merge(other.channels_[c]);
   }
   luminance_.merge(other.luminance_);
@@ -60,6 +68,12 @@ void NodeSummary::merge(const NodeSummary& other) {
   depth_.max = std::max(depth_.max, other.depth_.max);
   depth_.hits += other.depth_.hits;
   depth_.misses += other.depth_.misses;
+}
+
+RGB NodeSummary::half_mean_color() const {
+  if (half_count_ == 0) return RGB(0);
+  return RGB(float(half_sum_[0] / half_count_), float(half_sum_[1] / half_count_),
+             float(half_sum_[2] / half_count_));
 }
 
 RGB NodeSummary::mean_color() const {

@@ -32,7 +32,8 @@ enum Quantities : unsigned {
   kLuminanceStats = 1u << 1,  // ValueStats of Y = 0.2126 R + 0.7152 G + 0.0722 B (eq. 2.53)
   kGeometryStats = 1u << 2,   // ValueStats of g(s)
   kDepthRange = 1u << 3,      // DepthRange of the first hits
-  kAllQuantities = 15u,
+  kHalfMean = 1u << 4,        // the mean colour of every second sample (the 2nd, 4th, ...)
+  kAllQuantities = 31u,
 };
 constexpr Quantities operator|(Quantities a, Quantities b) { return Quantities(unsigned(a) | b); }
 constexpr bool covers(Quantities have, Quantities need) { return (have & need) == need; }
@@ -60,6 +61,8 @@ class NodeSummary {
   int count() const { return count_; }  // samples kept
   int dropped() const { return dropped_; }
   RGB mean_color() const;
+  // With kHalfMean: the mean colour of every second kept sample, an estimate from half of them.
+  RGB half_mean_color() const;
 
   // Valid only for the quantities requested at construction.
   const std::array<ValueStats, 3>& channels() const { return channels_; }
@@ -73,6 +76,8 @@ class NodeSummary {
   Quantities quantities_;
   int count_ = 0, dropped_ = 0;
   std::array<double, 3> color_sum_{};
+  std::array<double, 3> half_sum_{};  // kHalfMean: of samples 2, 4, ...
+  int half_count_ = 0;
   std::array<ValueStats, 3> channels_;
   ValueStats luminance_, geometry_;
   DepthRange depth_;

@@ -80,9 +80,11 @@ class AdaptiveRenderer {
         s_(s),
         bounds_(film_.pixel_bounds()),
         width_(bounds_.width()),
+        height_(bounds_.height()),
         pixel_count_(int(bounds_.area())),
         maps_(film_.settings().write_maps),
         display_(s.preset == AdaptivePreset::Display && s.scheme == AdaptiveScheme::Batch),
+        dilate_(s.preset == AdaptivePreset::Cycles && s.scheme == AdaptiveScheme::Batch),
         quantities_(s.criterion->quantities() |
                     (maps_ ? kChannelStats | kGeometryStats : kNoQuantities) |
                     (display_ ? kLuminanceStats : kNoQuantities)),
@@ -141,9 +143,10 @@ class AdaptiveRenderer {
   Film& film_;
   const AdaptiveSampling& s_;
   const Bounds2i bounds_;
-  const int width_, pixel_count_;
+  const int width_, height_, pixel_count_;
   const bool maps_;     // the film writes the maps: keep the statistics they need
   const bool display_;  // rank by DisplayPriority instead of the criterion's value
+  const bool dilate_;   // rank by the largest criterion value in the 3x3 neighbourhood
   const Quantities quantities_;
   tbb::enumerable_thread_specific<Worker> workers_;
   ProgressReporter progress_;
@@ -233,7 +236,16 @@ void AdaptiveRenderer::run_batch() {
   std::vector<float> values(static_cast<size_t>(pixel_count_));
   auto update = [&](int i) {
     const PixelState& st = states_[size_t(i)];
-    values[size_t(i)] = display_ ? priority_->priority(i, st.spp) : st.value;
+    float& v = values[size_t(i)];
+    if (display_) {
+      v = priority_->priority(i, st.spp);
+    } else if (dilate_) {
+      v = 0;
+      for_neighbourhood(width_, height_, i,
+                        [&](int j) { v = std::max(v, states_[size_t(j)].value); });
+    } else {
+      v = st.value;
+    }
   };
   for (int i = 0; i < pixel_count_; ++i) update(i);
   // The pixels that may get more samples. With a budget, their order is arbitrary: the
@@ -281,7 +293,7 @@ void AdaptiveRenderer::run_batch() {
       auto touch = [&](int j) {
         if (!is_touched[size_t(j)]) is_touched[size_t(j)] = 1, touched.push_back(j);
       };
-      if (display_) priority_->for_neighbourhood(i, touch);
+      if (display_ || dilate_) for_neighbourhood(width_, height_, i, touch);
       else touch(i);
     }
     for (int j : touched) update(j), is_touched[size_t(j)] = 0;
@@ -543,8 +555,7 @@ void AdaptiveRenderer::run_tree_budget() {
 RenderStats AdaptiveRenderer::run() {
   if (maps_) film_.add_channels({"spp", "contrast", "Qc", "Qg"});
   if (display_)
-    priority_ = std::make_unique<DisplayPriority>(bounds_.width(), bounds_.height(),
-                                                  film_.settings().scale,
+    priority_ = std::make_unique<DisplayPriority>(width_, height_, film_.settings().scale,
                                                   s_.criterion->count_power());
   spp_.assign(size_t(pixel_count_), 0);
   switch (s_.scheme) {

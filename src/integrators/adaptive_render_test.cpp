@@ -155,6 +155,18 @@ TEST(AdaptiveRender, DisplayPresetRefinesTheEdgeAndItsNeighbours) {
   EXPECT_EQ(scene.film->channel({2, 3}, 1), 0);
 }
 
+// The cycles preset dilates the unconverged edge pixels to their neighbours: the same three
+// columns are refined.
+TEST(AdaptiveRender, CyclesPresetDilatesToTheNeighbours) {
+  Scene scene = make_scene("adaptive", {string_param("preset", "cycles"),
+                                        float_param("threshold", 1e-6f), int_param("maxspp", 64)});
+  render(scene);
+  for (int y = 0; y < kRes; ++y)
+    for (int x = 0; x < kRes; ++x)
+      EXPECT_EQ(scene.film->pixel_samples({x, y}), std::abs(x - kEdgeColumn) <= 1 ? 64 : 16)
+          << x << " " << y;
+}
+
 // A pixel that shows as white whatever its noise gets nothing: with the bright side at 4, the
 // edge pixels' robust mean luminance (about 0.6 * 4) is above white, so no pixel is refined.
 TEST(AdaptiveRender, DisplayPresetSpendsNothingOnWhitePixels) {

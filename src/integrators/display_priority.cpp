@@ -42,7 +42,7 @@ void DisplayPriority::record(int i, float criterion_value, int n, const ValueSta
 
 float DisplayPriority::priority(int i, int n) const {
   double sum = 0, weight = 0;
-  for_neighbourhood(i, [&](int j) {
+  for_neighbourhood(width_, height_, i, [&](int j) {
     const double w = j == i ? kOwnWeight : 1.0;
     sum += w * squared_spread_[size_t(j)];
     weight += w;

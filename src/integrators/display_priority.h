@@ -26,6 +26,17 @@
 
 namespace entropic {
 
+// Calls f(j) for pixel i of a width x height image and each of its 8 neighbours j inside it.
+template <typename F>
+void for_neighbourhood(int width, int height, int i, F f) {
+  const int x = i % width, y = i / width;
+  for (int dy = -1; dy <= 1; ++dy)
+    for (int dx = -1; dx <= 1; ++dx) {
+      const int nx = x + dx, ny = y + dy;
+      if (nx >= 0 && nx < width && ny >= 0 && ny < height) f(ny * width + nx);
+    }
+}
+
 // The mean without the largest value (the plain mean for fewer than two values).
 double robust_mean(const ValueStats& v);
 
@@ -42,17 +53,6 @@ class DisplayPriority {
   void record(int i, float criterion_value, int n, const ValueStats& luminance);
   // The priority of pixel i with n samples, from the spreads recorded for its neighbourhood.
   float priority(int i, int n) const;
-  // Calls f(j) for pixel i and each of its neighbours j inside the image.
-  template <typename F>
-  void for_neighbourhood(int i, F f) const {
-    const int x = i % width_, y = i / width_;
-    for (int dy = -1; dy <= 1; ++dy)
-      for (int dx = -1; dx <= 1; ++dx) {
-        const int nx = x + dx, ny = y + dy;
-        if (nx >= 0 && nx < width_ && ny >= 0 && ny < height_) f(ny * width_ + nx);
-      }
-  }
-
  private:
   int width_, height_;
   float exposure_, count_power_;

@@ -75,14 +75,15 @@ constexpr Choice<AdaptiveScheme> kSchemes[] = {{"batch", AdaptiveScheme::Batch},
                                                {"tree", AdaptiveScheme::Tree},
                                                {"supersample", AdaptiveScheme::Supersample}};
 constexpr Choice<AdaptivePreset> kPresets[] = {{"display", AdaptivePreset::Display},
-                                               {"thesis", AdaptivePreset::Thesis}};
+                                               {"thesis", AdaptivePreset::Thesis},
+                                               {"cycles", AdaptivePreset::Cycles}};
 constexpr const char* kBases[] = {"sobol", "stratified", "halton", "independent"};
 
 // The display preset's threshold on its priority (display sigma / n): a pixel whose displayed
 // samples spread by sigma = 0.05 stops at 100 samples.
 constexpr float kDisplayEpsilon = 5e-4f;
 
-// The display preset's first samples of a pixel: the power of two nearest to a quarter of
+// The display and cycles presets' first samples of a pixel: the power of two nearest to a quarter of
 // the target (16 for 60 spp, 64 for 240), within [8, 64] and at most the target; 16 without
 // a target. A quarter gives the pooled spreads enough samples to rank on while leaving three
 // quarters of the budget to share; a power of two keeps sobol's prefix stratified, and so do
@@ -97,16 +98,19 @@ std::shared_ptr<Sampler> create_adaptive(const ParamDict& params, const SamplerC
   auto s = std::make_shared<AdaptiveSampling>();
   s->preset = read_choice(params, "preset", "display", kPresets);
   const bool display = s->preset == AdaptivePreset::Display;
+  // The display and cycles presets take their first samples and batches from the target.
+  const bool from_target = s->preset != AdaptivePreset::Thesis;
   s->scheme = read_choice(params, "scheme", "batch", kSchemes);
   const std::string base = kBases[read_choice_index(params, "base", "sobol", kBases)];
   const int seed = params.get_int("seed", 0);
 
   switch (s->scheme) {
     case AdaptiveScheme::Batch: {
-      const int initial = display ? display_initial_samples(params.get_float("targetspp", 0)) : 8;
+      const int initial =
+          from_target ? display_initial_samples(params.get_float("targetspp", 0)) : 8;
       s->initial_samples = read_at_least(params, "initialsamples", initial, 2);
       s->batch_samples =
-          read_at_least(params, "batchsamples", display ? std::max(1, initial / 2) : 8, 1);
+          read_at_least(params, "batchsamples", from_target ? std::max(1, initial / 2) : 8, 1);
       s->max_spp = read_at_least(params, "maxspp", 512, s->initial_samples);
       break;
     }
@@ -150,7 +154,10 @@ std::shared_ptr<Sampler> create_adaptive(const ParamDict& params, const SamplerC
                   min_spp, s->max_spp, s->target_spp);
   }
 
-  const std::string name = params.get_string("criterion", display ? "cs-sqrt" : "hl-sqrt");
+  const char* criterion_default = display                                 ? "cs-sqrt"
+                                  : s->preset == AdaptivePreset::Cycles ? "cycles"
+                                                                        : "hl-sqrt";
+  const std::string name = params.get_string("criterion", criterion_default);
   const Parameter* criterion_param = params.find("criterion");
   const FileLoc& criterion_loc = criterion_param ? criterion_param->loc : params.loc();
   s->criterion = criterion_registry().create(name, params.take_undeclared(), CriterionContext{},
@@ -176,18 +183,20 @@ const Registrar kRegistrar(
         "the criterion",
         {{"preset", "string", "display",
           "display: the batch scheme ranks pixels by the criterion's spread in display terms, "
-          "pooled over the neighbours, / n; thesis: by the criterion's value, as published"},
+          "pooled over the neighbours, / n; thesis: by the criterion's value, as published; "
+          "cycles: by the criterion's largest value in the 3x3 neighbourhood"},
          {"criterion", "string", "",
-          "refinement criterion (see the criterion plugins): cs-sqrt; preset thesis: hl-sqrt"},
+          "refinement criterion (see the criterion plugins): cs-sqrt; preset thesis: hl-sqrt; "
+          "preset cycles: cycles"},
          {"scheme", "string", "batch",
           "batch (ch. 6), tree (entropy quadtree, sec. 4.4) or supersample (sec. 4.3)"},
          {"base", "string", "sobol",
           "sampler of the sample values: sobol, stratified, halton or independent"},
          {"initialsamples", "integer", "",
-          "batch, supersample: first samples of every pixel, 8; display batch: the power of "
-          "two nearest targetspp / 4 in [8, 64] (16 without a target)"},
+          "batch, supersample: first samples of every pixel, 8; display, cycles batch: the "
+          "power of two nearest targetspp / 4 in [8, 64] (16 without a target)"},
          {"batchsamples", "integer", "",
-          "batch: samples added per refinement, 8; display: initialsamples / 2"},
+          "batch: samples added per refinement, 8; display, cycles: initialsamples / 2"},
          {"maxspp", "integer", "512",
           "batch, supersample: most samples of a pixel (tree: nodesamples * 4^(maxdepth-1))"},
          {"maxdepth", "integer", "4", "tree: deepest level (1 = the pixel)"},

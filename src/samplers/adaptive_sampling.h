@@ -21,6 +21,8 @@ enum class AdaptiveScheme {
 enum class AdaptivePreset {
   Display,  // the criterion's spread in display terms, pooled over the neighbours, / n
   Thesis,   // the criterion's value as the thesis defines it
+  Cycles,   // the criterion's value dilated to the 3x3 neighbourhood (its maximum there), as
+            // Blender Cycles marks the neighbours of unconverged pixels unconverged
 };
 
 struct AdaptiveSampling {

@@ -82,8 +82,12 @@ TEST(AdaptiveSampler, DisplayPresetTakesItsSamplesFromTheTarget) {
   // The other schemes and the thesis preset keep the criterion's own threshold.
   auto tree = make({string_param("scheme", "tree", 2)});
   EXPECT_FLOAT_EQ(tree->adaptive()->epsilon, 0.005f);
+  auto cycles = make({string_param("preset", "cycles", 2), float_param("targetspp", 60, 3)});
+  EXPECT_FLOAT_EQ(cycles->adaptive()->epsilon, 0.01f);  // the cycles criterion's threshold
+  EXPECT_EQ(cycles->adaptive()->criterion->quantities(), kHalfMean);
+  EXPECT_EQ(cycles->adaptive()->initial_samples, 16);
   std::string e = error_of({string_param("preset", "fast", 2)});
-  EXPECT_NE(e.find("display, thesis"), std::string::npos) << e;
+  EXPECT_NE(e.find("display, thesis, cycles"), std::string::npos) << e;
 }
 
 TEST(AdaptiveSampler, UnknownCriterionListsTheValidOnes) {
