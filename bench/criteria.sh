@@ -1,82 +1,119 @@
 #!/usr/bin/env bash
-# Refinement criteria on the thesis' ray-tracing scene (scenes/thesis-rt, 256x256, after thesis
-# tables 4.2 and 6.3): every criterion with the adaptive sampler's batch scheme at an average of
-# 60 spp, the tree scheme for ec, cc and ic (as chapter 4 did), and uniform stratified 10x6 = 60
-# spp. Prints a JSON array, one row per line: criterion, scheme, RMSEa, RMSEp, PSNRa, PSNRp
-# against scenes/thesis-rt/reference.exr (entropic diff --json), wall seconds (whole process)
-# and samples per pixel (min, avg, max). A render that fails gives a row with its "error".
-# The sampling-density maps (--maps: <criterion>-<scheme>.spp.png, plus the contrast maps) are
-# kept in the output folder and listed on stderr.
-# Usage: bench/criteria.sh [path/to/entropic] [output folder]
-#        (defaults: build/entropic, criteria-maps)
+# Adaptive sampling against uniform sampling on the shipped scenes with a full-light-transport
+# reference: scenes/thesis-rt (256x256, after thesis tables 4.2 and 6.3), the Cornell box
+# (128x128) and the office's view 1 (128x96). For each scene, average spp (SPPS) and seed
+# (SEEDS):
+#   - uniform sobol and uniform stratified;
+#   - the adaptive sampler's default (preset display: cs-sqrt over sobol);
+#   - Blender Cycles' practice (preset cycles: its criterion, dilated to the neighbours);
+#   - at THESIS_SPP only, every criterion in the thesis' set-up (preset thesis: the batch
+#     scheme, and the tree scheme for ec, cc and ic, as chapter 4 did).
+# Prints one JSON object per line: scene, config, criterion, scheme, spp, seed, the metrics of
+# `entropic diff --json` against the scene's reference (RMSEa/p, PSNRa/p on 8-bit values,
+# linear and relative MSE, the signed mean bias), spp min/avg/max, the CPU seconds of the
+# whole process (user + system: steadier than wall time on shared cores) and camera samples.
+# With --maps on the thesis-rt rows of seed 0 at THESIS_SPP, the sampling-density maps
+# (<config>-<criterion>-<scheme>.spp.png, ...) are kept in the output folder; those rows
+# carry "maps": true (the maps' statistics cost a little time).
+# bench/criteria_table.py turns the rows into the README's tables.
+# Usage: bench/criteria.sh [path/to/entropic] [output folder] > rows.jsonl
+#        (defaults: build/entropic, criteria-maps; SEEDS="0 1 2", SPPS="60 240",
+#        THESIS_SPP=60, SCENES="thesis-rt cornell-box office")
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 bin="${1:-$root/build/entropic}"
 out="${2:-criteria-maps}"
-scene="$root/scenes/thesis-rt/scene.pbrt"
-reference="$root/scenes/thesis-rt/reference.exr"
+seeds="${SEEDS:-0 1 2}"
+spps="${SPPS:-60 240}"
+thesis_spp="${THESIS_SPP:-60}"
+scenes="${SCENES:-thesis-rt cornell-box office}"
 tmp="$(mktemp -d)"
 trap 'rm -rf "$tmp"' EXIT
 mkdir -p "$out"
 
+# scene_args NAME: the scene file, its reference and the resolution flags.
+scene_args() {
+  case "$1" in
+    thesis-rt) echo "$root/scenes/thesis-rt/scene.pbrt $root/scenes/thesis-rt/reference.exr" ;;
+    cornell-box) echo "$root/scenes/cornell-box/scene.pbrt $root/scenes/cornell-box/reference.exr 128 128" ;;
+    office) echo "$root/scenes/office/view1.pbrt $root/scenes/office/view1-reference.exr 128 96" ;;
+  esac
+}
+
 # json_number KEY FILE: the number after "KEY": in a one-line JSON object.
 json_number() { grep -o "\"$1\": [-0-9.eE+a-z]*" "$2" | head -1 | awk '{print $2}'; }
 
-# row CRITERION SCHEME FLAGS...: renders, compares with the reference, prints one JSON row.
+# row SCENE CONFIG CRITERION SCHEME SPP SEED MAPS FLAGS...: renders, compares with the
+# reference, prints one JSON row (or one with its "error").
 row() {
-  local criterion="$1" scheme="$2"
-  shift 2
-  local image="$tmp/$criterion-$scheme.exr" start end status=0
-  start=$(date +%s.%N)
-  "$bin" render "$scene" --nthreads 2 --quiet --stats --outfile "$image" "$@" \
-    > "$tmp/log" 2>&1 || status=$?
-  end=$(date +%s.%N)
+  local scene="$1" config="$2" criterion="$3" scheme="$4" spp="$5" seed="$6" maps="$7"
+  shift 7
+  read -r file reference w h <<< "$(scene_args "$scene")"
+  local name="$config-$criterion-$scheme"
+  local image="$tmp/$name.exr" status=0 resolution=()
+  [ -n "${w:-}" ] && resolution=(--resolution "$w" "$h")
+  local map_flag=()
+  [ "$maps" = true ] && map_flag=(--maps)
+  /usr/bin/time -f "%U %S" -o "$tmp/time" \
+    "$bin" render "$file" "${resolution[@]}" --nthreads 2 --quiet --stats --seed "$seed" \
+    --outfile "$image" "${map_flag[@]}" "$@" > "$tmp/log" 2>&1 || status=$?
   if [ "$status" -ne 0 ]; then
     local message
     message=$(grep -m1 "error" "$tmp/log" | sed 's/\\/\\\\/g; s/"/\\"/g')
-    printf '{"criterion": "%s", "scheme": "%s", "error": "%s"}' "$criterion" "$scheme" "$message"
+    printf '{"scene": "%s", "config": "%s", "criterion": "%s", "error": "%s"}\n' \
+      "$scene" "$config" "$criterion" "$message"
     return
   fi
   "$bin" diff "$reference" "$image" --json > "$tmp/diff"
-  for map in "$tmp/$criterion-$scheme".*.png; do
-    [ -e "$map" ] && mv "$map" "$out/"
-  done
+  if [ "$maps" = true ]; then
+    for map in "$tmp/$name".*.png; do
+      [ -e "$map" ] && mv "$map" "$out/$scene-$(basename "$map")"
+    done
+  fi
   # Adaptive renders print min/avg/max per pixel; a uniform one has camera samples / pixels.
-  awk -v c="$criterion" -v sc="$scheme" -v s="$start" -v e="$end" \
+  awk -v scene="$scene" -v config="$config" -v c="$criterion" -v sc="$scheme" -v spp="$spp" \
+      -v seed="$seed" -v maps="$maps" -v cpu="$(awk '{print $1 + $2}' "$tmp/time")" \
       -v ra="$(json_number rmse_a "$tmp/diff")" -v rp="$(json_number rmse_p "$tmp/diff")" \
-      -v pa="$(json_number psnr_a "$tmp/diff")" -v pp="$(json_number psnr_p "$tmp/diff")" '
+      -v pa="$(json_number psnr_a "$tmp/diff")" -v pp="$(json_number psnr_p "$tmp/diff")" \
+      -v ml="$(json_number mse_linear "$tmp/diff")" \
+      -v mr="$(json_number mse_relative "$tmp/diff")" \
+      -v mb="$(json_number mean_bias "$tmp/diff")" '
     /^entropic: / { split($2, res, "x"); pixels = res[1] * res[2] }
     /camera samples/ { samples = $3 }
     /samples\/pixel/ { mn = $3; avg = $5; mx = $7 }
-    /criterion time/ { criterion_s = $3; pixel_s = $5 }
     END {
       if (avg == "") { avg = samples / pixels; mn = avg; mx = avg }
-      printf "{\"criterion\": \"%s\", \"scheme\": \"%s\", ", c, sc
+      printf "{\"scene\": \"%s\", \"config\": \"%s\", \"criterion\": \"%s\", ", scene, config, c
+      printf "\"scheme\": \"%s\", \"spp\": %d, \"seed\": %d, \"maps\": %s, ", sc, spp, seed, maps
       printf "\"rmse_a\": %.4f, \"rmse_p\": %.4f, \"psnr_a\": %.4f, \"psnr_p\": %.4f, ", ra, rp, pa, pp
-      share = pixel_s > 0 ? criterion_s / pixel_s : 0
-      printf "\"wall_seconds\": %.3f, \"spp_min\": %g, \"spp_avg\": %.3f, \"spp_max\": %g, ", \
-        e - s, mn, avg, mx
-      printf "\"criterion_time_share\": %.4f}", share
+      printf "\"mse_linear\": %.6e, \"mse_relative\": %.6e, \"mean_bias\": %.6f, ", ml, mr, mb
+      printf "\"spp_min\": %g, \"spp_avg\": %.3f, \"spp_max\": %g, ", mn, avg, mx
+      printf "\"cpu_seconds\": %.3f, \"camera_samples\": %d}\n", cpu, samples
     }' "$tmp/log"
 }
 
-rows=()
-rows+=("$(row uniform stratified --sampler stratified --spp 60)")
-for criterion in cc ic ct pv ec kl cs hl kl-sqrt cs-sqrt hl-sqrt; do
-  rows+=("$(row "$criterion" batch --sampler adaptive --criterion "$criterion" --scheme batch \
-    --targetspp 60 --maps)")
+for scene in $scenes; do
+  for spp in $spps; do
+    for seed in $seeds; do
+      row "$scene" uniform sobol - "$spp" "$seed" false --sampler sobol --spp "$spp"
+      row "$scene" uniform stratified - "$spp" "$seed" false --sampler stratified --spp "$spp"
+      maps=false
+      [ "$scene" = thesis-rt ] && [ "$seed" = "$(echo $seeds | cut -d' ' -f1)" ] &&
+        [ "$spp" = "$thesis_spp" ] && maps=true
+      row "$scene" display cs-sqrt batch "$spp" "$seed" "$maps" --sampler adaptive --spp "$spp"
+      row "$scene" cycles cycles batch "$spp" "$seed" "$maps" --sampler adaptive --spp "$spp" \
+        --param "string preset" cycles
+      [ "$spp" = "$thesis_spp" ] || continue
+      for criterion in cc ic ct pv ec kl cs hl kl-sqrt cs-sqrt hl-sqrt; do
+        row "$scene" thesis "$criterion" batch "$spp" "$seed" "$maps" --sampler adaptive \
+          --criterion "$criterion" --scheme batch --spp "$spp" --param "string preset" thesis
+      done
+      for criterion in ec cc ic; do
+        row "$scene" thesis "$criterion" tree "$spp" "$seed" "$maps" --sampler adaptive \
+          --criterion "$criterion" --scheme tree --spp "$spp" --param "string preset" thesis
+      done
+    done
+  done
 done
-for criterion in ec cc ic; do
-  rows+=("$(row "$criterion" tree --sampler adaptive --criterion "$criterion" --scheme tree \
-    --targetspp 60 --maps)")
-done
-
-echo "["
-for i in "${!rows[@]}"; do
-  sep=","
-  [ "$i" -eq $((${#rows[@]} - 1)) ] && sep=""
-  echo "  ${rows[$i]}$sep"
-done
-echo "]"
 maps=$(ls "$out"/*.spp.png 2> /dev/null || true)
 echo "sampling-density maps in $out/:" $(basename -a $maps 2> /dev/null) >&2
