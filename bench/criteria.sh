@@ -6,8 +6,9 @@
 #   - uniform sobol and uniform stratified;
 #   - the adaptive sampler's default (preset display: cs-sqrt over sobol);
 #   - Blender Cycles' practice (preset cycles: its criterion, dilated to the neighbours);
-#   - at THESIS_SPP only, every criterion in the thesis' set-up (preset thesis: the batch
-#     scheme, and the tree scheme for ec, cc and ic, as chapter 4 did).
+#   - at THESIS_SPP only and for THESIS_SEEDS (the first seed by default, to keep the run
+#     short), every criterion in the thesis' set-up (preset thesis: the batch scheme, and the
+#     tree scheme for ec, cc and ic, as chapter 4 did).
 # Prints one JSON object per line: scene, config, criterion, scheme, spp, seed, the metrics of
 # `entropic diff --json` against the scene's reference (RMSEa/p, PSNRa/p on 8-bit values,
 # linear and relative MSE, the signed mean bias), spp min/avg/max, the CPU seconds of the
@@ -18,7 +19,7 @@
 # bench/criteria_table.py turns the rows into the README's tables.
 # Usage: bench/criteria.sh [path/to/entropic] [output folder] > rows.jsonl
 #        (defaults: build/entropic, criteria-maps; SEEDS="0 1 2", SPPS="60 240",
-#        THESIS_SPP=60, SCENES="thesis-rt cornell-box office")
+#        THESIS_SPP=60, THESIS_SEEDS=the first seed, SCENES="cornell-box office thesis-rt")
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 bin="${1:-$root/build/entropic}"
@@ -26,7 +27,8 @@ out="${2:-criteria-maps}"
 seeds="${SEEDS:-0 1 2}"
 spps="${SPPS:-60 240}"
 thesis_spp="${THESIS_SPP:-60}"
-scenes="${SCENES:-thesis-rt cornell-box office}"
+thesis_seeds="${THESIS_SEEDS:-${seeds%% *}}"
+scenes="${SCENES:-cornell-box office thesis-rt}"
 tmp="$(mktemp -d)"
 trap 'rm -rf "$tmp"' EXIT
 mkdir -p "$out"
@@ -92,28 +94,43 @@ row() {
     }' "$tmp/log"
 }
 
-for scene in $scenes; do
-  for spp in $spps; do
-    for seed in $seeds; do
-      row "$scene" uniform sobol - "$spp" "$seed" false --sampler sobol --spp "$spp"
-      row "$scene" uniform stratified - "$spp" "$seed" false --sampler stratified --spp "$spp"
-      maps=false
-      [ "$scene" = thesis-rt ] && [ "$seed" = "$(echo $seeds | cut -d' ' -f1)" ] &&
-        [ "$spp" = "$thesis_spp" ] && maps=true
-      row "$scene" display cs-sqrt batch "$spp" "$seed" "$maps" --sampler adaptive --spp "$spp"
-      row "$scene" cycles cycles batch "$spp" "$seed" "$maps" --sampler adaptive --spp "$spp" \
-        --param "string preset" cycles
-      [ "$spp" = "$thesis_spp" ] || continue
-      for criterion in cc ic ct pv ec kl cs hl kl-sqrt cs-sqrt hl-sqrt; do
-        row "$scene" thesis "$criterion" batch "$spp" "$seed" "$maps" --sampler adaptive \
-          --criterion "$criterion" --scheme batch --spp "$spp" --param "string preset" thesis
-      done
-      for criterion in ec cc ic; do
-        row "$scene" thesis "$criterion" tree "$spp" "$seed" "$maps" --sampler adaptive \
-          --criterion "$criterion" --scheme tree --spp "$spp" --param "string preset" thesis
-      done
-    done
+# main_rows SCENE SPP SEED: uniform sobol and stratified, the display and cycles presets.
+main_rows() {
+  local scene="$1" spp="$2" seed="$3" maps=false
+  [ "$scene" = thesis-rt ] && [ "$seed" = "$first_seed" ] && [ "$spp" = "$thesis_spp" ] &&
+    maps=true
+  row "$scene" uniform sobol - "$spp" "$seed" false --sampler sobol --spp "$spp"
+  row "$scene" uniform stratified - "$spp" "$seed" false --sampler stratified --spp "$spp"
+  row "$scene" display cs-sqrt batch "$spp" "$seed" "$maps" --sampler adaptive --spp "$spp"
+  row "$scene" cycles cycles batch "$spp" "$seed" "$maps" --sampler adaptive --spp "$spp" \
+    --param "string preset" cycles
+}
+
+# thesis_rows SCENE SEED: every criterion in the thesis' set-up at THESIS_SPP.
+thesis_rows() {
+  local scene="$1" seed="$2" maps=false
+  [ "$scene" = thesis-rt ] && [ "$seed" = "$first_seed" ] && maps=true
+  for criterion in cc ic ct pv ec kl cs hl kl-sqrt cs-sqrt hl-sqrt; do
+    row "$scene" thesis "$criterion" batch "$thesis_spp" "$seed" "$maps" --sampler adaptive \
+      --criterion "$criterion" --scheme batch --spp "$thesis_spp" --param "string preset" thesis
   done
+  for criterion in ec cc ic; do
+    row "$scene" thesis "$criterion" tree "$thesis_spp" "$seed" "$maps" --sampler adaptive \
+      --criterion "$criterion" --scheme tree --spp "$thesis_spp" --param "string preset" thesis
+  done
+}
+
+# The cheapest and most telling rows first, so that a run cut short still has them.
+first_seed="${seeds%% *}"
+for spp in $spps; do
+  for scene in $scenes; do
+    for seed in $seeds; do main_rows "$scene" "$spp" "$seed"; done
+  done
+  if [ "$spp" = "$thesis_spp" ]; then
+    for scene in $scenes; do
+      for seed in $thesis_seeds; do thesis_rows "$scene" "$seed"; done
+    done
+  fi
 done
 maps=$(ls "$out"/*.spp.png 2> /dev/null || true)
 echo "sampling-density maps in $out/:" $(basename -a $maps 2> /dev/null) >&2

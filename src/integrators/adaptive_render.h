@@ -15,7 +15,9 @@
 //
 // A target average (targetspp) is met by spending a global budget in priority order instead
 // of searching for a threshold: every round gives the next samples (a batch, or a split of a
-// leaf) to the pixels or leaves with the highest criterion values, at most 1/32 of the
+// leaf) to the pixels or leaves with the highest ranking values (the criterion's value; for
+// the batch scheme under the display preset its pooled display form, integrators/
+// display_priority.h, and under the cycles preset its 3x3 maximum), at most 1/32 of the
 // image's pixels (batch) or that many splits (tree) per round, until the budget is spent. This
 // reaches the target in one render: to the sample for batch and supersample, within 1.5
 // nodesamples over the whole image for the tree (a split adds 3 nodesamples). For the tree it
@@ -27,10 +29,12 @@
 // batch; the tree splits every leaf the criterion asks to, pixel by pixel. This is the
 // per-pixel algorithm of the thesis.
 //
-// Extra film channels: "spp" (samples of the pixel), "contrast" (the criterion's value of the
-// pixel, level 1, over all its samples; for supersample the first-pass contrast that shared
-// the budget), "Qc" (colour quality, eq. 4.6 with the maps' weights 0.4, 0.3, 0.6) and "Qg"
-// (geometry quality, eq. 4.10) over all the pixel's samples.
+// Extra film channels, only when the film writes maps (otherwise their statistics are not
+// kept): "spp" (samples of the pixel), "contrast" (the batch scheme's ranking value of the
+// pixel at the end; the tree's criterion value of the pixel, level 1, over all its samples;
+// for supersample the first-pass contrast that shared the budget), "Qc" (colour quality, eq.
+// 4.6 with the maps' weights 0.4, 0.3, 0.6) and "Qg" (geometry quality, eq. 4.10) over all
+// the pixel's samples.
 //
 // Memory: batch and supersample keep one NodeSummary per pixel. The tree with a threshold
 // keeps only the pixels being refined; with targetspp it keeps every sample of the image until
