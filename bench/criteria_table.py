@@ -4,8 +4,10 @@ per set-up, each value the mean over the seeds (RMSEa with its spread, half the 
 
 Equal time: a row's errors are scaled to the CPU time uniform sobol took for the same scene
 and spp, as MSE x (its time / uniform's time), that is assuming MSE falls as 1/time, as it does
-for Monte Carlo at these sample counts; RMSE scales with the square root. Throughput is
-camera samples per CPU second against uniform sobol's, over the rows without maps.
+for Monte Carlo at these sample counts; RMSE scales with the square root. The time of a set-up
+is the least CPU time over its seeds (the work of the seeds is the same, and the least is the
+run that other processes on the machine disturbed least), over the rows without maps.
+Throughput is camera samples per CPU second against uniform sobol's.
 
 Usage: bench/criteria_table.py rows.jsonl
 """
@@ -34,28 +36,28 @@ def main(path):
             groups[(r["scene"], r["spp"])][label(r)].append(r)
     for (scene, spp), sets in groups.items():
         uniform = sets["uniform sobol"]
-        cpu_u = statistics.mean(r["cpu_seconds"] for r in uniform)
-        rate_u = statistics.mean(r["camera_samples"] / r["cpu_seconds"] for r in uniform)
+        cpu_u = min(r["cpu_seconds"] for r in uniform)
         seeds = len(uniform)
         print(f"\n{scene}, {spp} spp on average, {seeds} seeds\n")
         print("| set-up | RMSEa | PSNRa | RMSEp | linear MSE | relative MSE | mean bias | "
               "spp min–max | samples/s vs uniform | RMSEa at equal time | "
               "linear MSE at equal time |")
         print("|---|---|---|---|---|---|---|---|---|---|---|")
+        def time_ratio(rs):
+            return min(r["cpu_seconds"] for r in ([r for r in rs if not r["maps"]] or rs)) / cpu_u
+
         order = sorted(sets.items(), key=lambda kv: statistics.mean(
-            r["rmse_a"] * (r["cpu_seconds"] / cpu_u) ** 0.5 for r in kv[1]))
+            r["rmse_a"] for r in kv[1]) * time_ratio(kv[1]) ** 0.5)
         for name, rs in order:
             mean = lambda k: statistics.mean(r[k] for r in rs)
             rmse = [r["rmse_a"] for r in rs]
             spread = (max(rmse) - min(rmse)) / 2
-            timed = [r for r in rs if not r["maps"]] or rs
-            rate = statistics.mean(r["camera_samples"] / r["cpu_seconds"] for r in timed)
-            ratio = statistics.mean(r["cpu_seconds"] for r in timed) / cpu_u
+            ratio = time_ratio(rs)
             print(f"| {name} | {mean('rmse_a'):.2f} ± {spread:.2f} | {mean('psnr_a'):.2f} | "
                   f"{mean('rmse_p'):.2f} | {mean('mse_linear'):.3g} | "
                   f"{mean('mse_relative'):.3g} | {100 * mean('mean_bias'):+.2f}% | "
                   f"{min(r['spp_min'] for r in rs):g}–{max(r['spp_max'] for r in rs):g} | "
-                  f"{rate / rate_u:.2f} | {mean('rmse_a') * ratio ** 0.5:.2f} | "
+                  f"{1 / ratio:.2f} | {mean('rmse_a') * ratio ** 0.5:.2f} | "
                   f"{mean('mse_linear') * ratio:.3g} |")
 
 

@@ -20,6 +20,8 @@ namespace {
 
 // At most this share of the image's pixels gets samples in one round of a budget.
 constexpr int kRoundFraction = 32;
+// One criterion evaluation in this many is timed, for RenderStats::criterion_seconds.
+constexpr unsigned kTimedEvaluation = 16;
 
 // What the film gets for a sample: rejected radiance counts as black, as in uniform renders.
 RGB film_value(const CriterionSample& s) {
@@ -33,6 +35,7 @@ struct Worker {
   uint64_t rejected = 0;
   double criterion_seconds = 0;
   double pixel_seconds = 0;
+  unsigned evaluations = 0;
   std::vector<int> reused;  // tree: the parent's samples inside the child being filled
 };
 
@@ -88,7 +91,8 @@ class AdaptiveRenderer {
         quantities_(s.criterion->quantities() |
                     (maps_ ? kChannelStats | kGeometryStats : kNoQuantities) |
                     (display_ ? kLuminanceStats : kNoQuantities)),
-        workers_([&] { return Worker{scene.sampler->clone(), ScratchBuffer(), {}, 0, 0, 0, {}}; }),
+        reads_first_hit_(quantities_ & (kGeometryStats | kDepthRange)),
+        workers_([&] { return Worker{s.base->clone(), ScratchBuffer(), {}, 0, 0, 0, 0, {}}; }),
         progress_(budget(), "render", options.quiet) {}
 
   RenderStats run();
@@ -105,11 +109,16 @@ class AdaptiveRenderer {
     return all;
   }
 
+  // Times one evaluation in kTimedEvaluation (counted for all of them): reading the clock
+  // twice per batch cost more than most criteria.
   float evaluate(Worker& w, const NodeSummary& summary, int level) const {
+    if (w.evaluations++ % kTimedEvaluation != 0)
+      return s_.criterion->evaluate(summary, node_info(summary, level));
     auto start = std::chrono::steady_clock::now();
     float v = s_.criterion->evaluate(summary, node_info(summary, level));
-    w.criterion_seconds +=
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    w.criterion_seconds += kTimedEvaluation * std::chrono::duration<double>(
+                                                  std::chrono::steady_clock::now() - start)
+                                                  .count();
     return v;
   }
   // Traces the camera ray through `p_film` for the sampler's current pixel sample.
@@ -148,6 +157,7 @@ class AdaptiveRenderer {
   const bool display_;  // rank by DisplayPriority instead of the criterion's value
   const bool dilate_;   // rank by the largest criterion value in the 3x3 neighbourhood
   const Quantities quantities_;
+  const bool reads_first_hit_;  // the summaries read the geometry factor or the depth
   tbb::enumerable_thread_specific<Worker> workers_;
   ProgressReporter progress_;
   std::vector<int> spp_;  // per pixel
@@ -162,7 +172,8 @@ CriterionSample AdaptiveRenderer::shade(Worker& w, Point2 p_film) const {
   s.color = RGB(0);
   FirstHit hit;
   if (auto ray = scene_.camera->generate_ray(cs))
-    s.color = integrator_.Li(scene_, *ray, sampler, w.scratch, w.counters, &hit);
+    s.color = integrator_.Li(scene_, *ray, sampler, w.scratch, w.counters,
+                             reads_first_hit_ ? &hit : nullptr);
   w.scratch.reset();
   if (!is_valid_radiance(s.color)) ++w.rejected;  // the summaries drop it, the film gets black
   s.depth = hit.distance;

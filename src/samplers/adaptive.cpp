@@ -171,6 +171,7 @@ std::shared_ptr<Sampler> create_adaptive(const ParamDict& params, const SamplerC
                 s->epsilon);
 
   auto base_sampler = make_base(base, s->max_spp, seed, params.find("base"), params, ctx);
+  s->base = base_sampler;
   return std::make_shared<AdaptiveSampler>(std::move(base_sampler), std::move(s));
 }
 

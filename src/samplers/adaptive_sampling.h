@@ -10,6 +10,8 @@
 
 namespace entropic {
 
+class Sampler;
+
 enum class AdaptiveScheme {
   Batch,        // chapter 6: initial samples, then batches while the criterion asks
   Tree,         // section 4.4: the entropy quadtree of each pixel
@@ -29,6 +31,10 @@ struct AdaptiveSampling {
   AdaptivePreset preset = AdaptivePreset::Display;
   AdaptiveScheme scheme = AdaptiveScheme::Batch;
   std::shared_ptr<const Criterion> criterion;
+  // The sampler of the sample values, sized for max_spp; the image loop's threads clone it
+  // directly rather than the adaptive sampler that forwards to it (one virtual call less per
+  // dimension).
+  std::shared_ptr<const Sampler> base;
   // Refine iff the criterion's value >= epsilon; unused when target_spp > 0.
   float epsilon = 0;
   // > 0: the average samples per pixel to reach (within +-2%) instead of a threshold.
