@@ -38,7 +38,9 @@ def main(path):
         uniform = sets["uniform sobol"]
         cpu_u = min(r["cpu_seconds"] for r in uniform)
         seeds = len(uniform)
-        print(f"\n{scene}, {spp} spp on average, {seeds} seeds\n")
+        print(f"\n{scene}, {spp} spp on average, {seeds} seeds (thesis rows: seed 0)\n"
+              if any(k.startswith("thesis") for k in sets) else
+              f"\n{scene}, {spp} spp on average, {seeds} seeds\n")
         print("| set-up | RMSEa | PSNRa | RMSEp | linear MSE | relative MSE | mean bias | "
               "spp min–max | samples/s vs uniform | RMSEa at equal time | "
               "linear MSE at equal time |")
@@ -53,7 +55,8 @@ def main(path):
             rmse = [r["rmse_a"] for r in rs]
             spread = (max(rmse) - min(rmse)) / 2
             ratio = time_ratio(rs)
-            print(f"| {name} | {mean('rmse_a'):.2f} ± {spread:.2f} | {mean('psnr_a'):.2f} | "
+            rmse_text = f"{mean('rmse_a'):.2f}" + (f" ± {spread:.2f}" if len(rs) > 1 else "")
+            print(f"| {name} | {rmse_text} | {mean('psnr_a'):.2f} | "
                   f"{mean('rmse_p'):.2f} | {mean('mse_linear'):.3g} | "
                   f"{mean('mse_relative'):.3g} | {100 * mean('mean_bias'):+.2f}% | "
                   f"{min(r['spp_min'] for r in rs):g}–{max(r['spp_max'] for r in rs):g} | "

@@ -21,7 +21,7 @@ const std::vector<std::string> kAll{"cc",      "ic", "ct",      "pv", "ec",     
 TEST(CriterionRegistry, ListsEveryCriterionAndTheThesisNames) {
   EXPECT_EQ(criterion_registry().kind(), "criterion");
   EXPECT_EQ(criterion_registry().names(),
-            "cc, cs, cs-sqrt, ct, ec, hl, hl-sqrt, ic, kl, kl-sqrt, pv");
+            "cc, cs, cs-sqrt, ct, cycles, ec, hl, hl-sqrt, ic, kl, kl-sqrt, pv");
   for (const auto& [alias, name] :
        std::vector<std::pair<std::string, std::string>>{{"KL", "kl"},
                                                         {"CS", "cs"},
@@ -31,8 +31,8 @@ TEST(CriterionRegistry, ListsEveryCriterionAndTheThesisNames) {
                                                         {"HL1/2", "hl-sqrt"}})
     EXPECT_EQ(criterion_registry().info(alias)->name, name) << alias;
   EXPECT_EQ(testing::creation_error("kl2", {}),
-            "s.pbrt:1:5: error: unknown criterion 'kl2'; available: cc, cs, cs-sqrt, ct, ec, hl, "
-            "hl-sqrt, ic, kl, kl-sqrt, pv");
+            "s.pbrt:1:5: error: unknown criterion 'kl2'; available: cc, cs, cs-sqrt, ct, cycles, "
+            "ec, hl, hl-sqrt, ic, kl, kl-sqrt, pv");
 }
 
 class EveryCriterion : public ::testing::TestWithParam<std::string> {
