@@ -11,6 +11,7 @@
 #include "core/progress.h"
 #include "criteria/contrast.h"
 #include "criteria/entropy.h"
+#include "integrators/display_priority.h"
 #include "scene/scene.h"
 
 namespace entropic {
@@ -19,6 +20,8 @@ namespace {
 
 // At most this share of the image's pixels gets samples in one round of a budget.
 constexpr int kRoundFraction = 32;
+// One criterion evaluation in this many is timed, for RenderStats::criterion_seconds.
+constexpr unsigned kTimedEvaluation = 16;
 
 // What the film gets for a sample: rejected radiance counts as black, as in uniform renders.
 RGB film_value(const CriterionSample& s) {
@@ -32,6 +35,7 @@ struct Worker {
   uint64_t rejected = 0;
   double criterion_seconds = 0;
   double pixel_seconds = 0;
+  unsigned evaluations = 0;
   std::vector<int> reused;  // tree: the parent's samples inside the child being filled
 };
 
@@ -79,9 +83,16 @@ class AdaptiveRenderer {
         s_(s),
         bounds_(film_.pixel_bounds()),
         width_(bounds_.width()),
+        height_(bounds_.height()),
         pixel_count_(int(bounds_.area())),
-        quantities_(s.criterion->quantities() | kChannelStats | kGeometryStats),
-        workers_([&] { return Worker{scene.sampler->clone(), ScratchBuffer(), {}, 0, 0, 0, {}}; }),
+        maps_(film_.settings().write_maps),
+        display_(s.preset == AdaptivePreset::Display && s.scheme == AdaptiveScheme::Batch),
+        dilate_(s.preset == AdaptivePreset::Cycles && s.scheme == AdaptiveScheme::Batch),
+        quantities_(s.criterion->quantities() |
+                    (maps_ ? kChannelStats | kGeometryStats : kNoQuantities) |
+                    (display_ ? kLuminanceStats : kNoQuantities)),
+        reads_first_hit_(quantities_ & (kGeometryStats | kDepthRange)),
+        workers_([&] { return Worker{s.base->clone(), ScratchBuffer(), {}, 0, 0, 0, 0, {}}; }),
         progress_(budget(), "render", options.quiet) {}
 
   RenderStats run();
@@ -98,11 +109,16 @@ class AdaptiveRenderer {
     return all;
   }
 
+  // Times one evaluation in kTimedEvaluation (counted for all of them): reading the clock
+  // twice per batch cost more than most criteria.
   float evaluate(Worker& w, const NodeSummary& summary, int level) const {
+    if (w.evaluations++ % kTimedEvaluation != 0)
+      return s_.criterion->evaluate(summary, node_info(summary, level));
     auto start = std::chrono::steady_clock::now();
     float v = s_.criterion->evaluate(summary, node_info(summary, level));
-    w.criterion_seconds +=
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    w.criterion_seconds += kTimedEvaluation * std::chrono::duration<double>(
+                                                  std::chrono::steady_clock::now() - start)
+                                                  .count();
     return v;
   }
   // Traces the camera ray through `p_film` for the sampler's current pixel sample.
@@ -136,12 +152,17 @@ class AdaptiveRenderer {
   Film& film_;
   const AdaptiveSampling& s_;
   const Bounds2i bounds_;
-  const int width_, pixel_count_;
+  const int width_, height_, pixel_count_;
+  const bool maps_;     // the film writes the maps: keep the statistics they need
+  const bool display_;  // rank by DisplayPriority instead of the criterion's value
+  const bool dilate_;   // rank by the largest criterion value in the 3x3 neighbourhood
   const Quantities quantities_;
+  const bool reads_first_hit_;  // the summaries read the geometry factor or the depth
   tbb::enumerable_thread_specific<Worker> workers_;
   ProgressReporter progress_;
   std::vector<int> spp_;  // per pixel
   std::vector<PixelState> states_;  // batch, supersample
+  std::unique_ptr<DisplayPriority> priority_;  // display_ only
 };
 
 CriterionSample AdaptiveRenderer::shade(Worker& w, Point2 p_film) const {
@@ -151,7 +172,8 @@ CriterionSample AdaptiveRenderer::shade(Worker& w, Point2 p_film) const {
   s.color = RGB(0);
   FirstHit hit;
   if (auto ray = scene_.camera->generate_ray(cs))
-    s.color = integrator_.Li(scene_, *ray, sampler, w.scratch, w.counters, &hit);
+    s.color = integrator_.Li(scene_, *ray, sampler, w.scratch, w.counters,
+                             reads_first_hit_ ? &hit : nullptr);
   w.scratch.reset();
   if (!is_valid_radiance(s.color)) ++w.rejected;  // the summaries drop it, the film gets black
   s.depth = hit.distance;
@@ -174,6 +196,7 @@ void AdaptiveRenderer::parallel(const std::vector<int>& items, F f) {
 
 void AdaptiveRenderer::write_maps(Point2i pixel, const NodeSummary& summary, int spp,
                                   float contrast) {
+  if (!maps_) return;
   film_.set_channel(pixel, 0, float(spp));
   film_.set_channel(pixel, 1, contrast);
   film_.set_channel(pixel, 2, float(colour_quality(summary.channels(), kMitchellWeights)));
@@ -195,6 +218,7 @@ void AdaptiveRenderer::add_samples(Worker& w, int i, int count) {
     st.summary.add(cs);
   }
   st.value = evaluate(w, st.summary, 1);
+  if (display_) priority_->record(i, st.value, st.spp, st.summary.luminance());
   progress_.update(count);
 }
 
@@ -217,21 +241,35 @@ void AdaptiveRenderer::run_batch() {
   long long spent = (long long)pixel_count_ * s_.initial_samples;
   const long long total = budget();
   const bool budgeted = s_.target_spp > 0;
-  // The pixels that may get more samples, and every pixel's value, kept up to date after each
-  // round for the pixels it sampled (a scan of all pixel states per round would be serial
-  // work that grows with the image). With a budget, the candidates' order is arbitrary: the
+  // Every pixel's ranking value, kept up to date after each round for the pixels it sampled
+  // and, under the display preset, their neighbours (a scan of all pixel states per round
+  // would be serial work that grows with the image).
+  std::vector<float> values(static_cast<size_t>(pixel_count_));
+  auto update = [&](int i) {
+    const PixelState& st = states_[size_t(i)];
+    float& v = values[size_t(i)];
+    if (display_) {
+      v = priority_->priority(i, st.spp);
+    } else if (dilate_) {
+      v = 0;
+      for_neighbourhood(width_, height_, i,
+                        [&](int j) { v = std::max(v, states_[size_t(j)].value); });
+    } else {
+      v = st.value;
+    }
+  };
+  for (int i = 0; i < pixel_count_; ++i) update(i);
+  // The pixels that may get more samples. With a budget, their order is arbitrary: the
   // priority is a total order, so the chosen pixels, and the image, do not depend on it.
-  auto wants = [&](const PixelState& st) {
-    return (budgeted || st.value >= s_.epsilon) && st.spp < s_.max_spp;
+  auto wants = [&](int i) {
+    return (budgeted || values[size_t(i)] >= s_.epsilon) && states_[size_t(i)].spp < s_.max_spp;
   };
   std::vector<int> candidates;
-  std::vector<float> values(static_cast<size_t>(pixel_count_));
-  for (int i = 0; i < pixel_count_; ++i) {
-    values[size_t(i)] = states_[size_t(i)].value;
-    if (wants(states_[size_t(i)])) candidates.push_back(i);
-  }
-  std::vector<int> round;
+  for (int i = 0; i < pixel_count_; ++i)
+    if (wants(i)) candidates.push_back(i);
+  std::vector<int> round, touched;
   std::vector<int> counts(size_t(pixel_count_), 0);
+  std::vector<char> is_touched(size_t(pixel_count_), 0);
   for (;;) {
     size_t k = candidates.size();
     if (budgeted) {
@@ -260,13 +298,21 @@ void AdaptiveRenderer::run_batch() {
     std::erase_if(round, [&](int i) { return counts[size_t(i)] == 0; });
     if (round.empty()) break;
     std::sort(round.begin(), round.end());  // neighbours together, for coherent rays
-    parallel(round, [&](Worker& w, int i) {
-      add_samples(w, i, counts[size_t(i)]);
-      values[size_t(i)] = states_[size_t(i)].value;
-    });
-    std::erase_if(candidates, [&](int i) { return !wants(states_[size_t(i)]); });
+    parallel(round, [&](Worker& w, int i) { add_samples(w, i, counts[size_t(i)]); });
+    touched.clear();
+    for (int i : round) {
+      auto touch = [&](int j) {
+        if (!is_touched[size_t(j)]) is_touched[size_t(j)] = 1, touched.push_back(j);
+      };
+      if (display_ || dilate_) for_neighbourhood(width_, height_, i, touch);
+      else touch(i);
+    }
+    for (int j : touched) update(j), is_touched[size_t(j)] = 0;
+    // A budget keeps every pixel below maxspp a candidate; a threshold drops the satisfied.
+    if (!budgeted || std::any_of(round.begin(), round.end(), [&](int i) { return !wants(i); }))
+      std::erase_if(candidates, [&](int i) { return !wants(i); });
   }
-  finish_summaries([&](int i) { return states_[size_t(i)].value; });
+  finish_summaries([&](int i) { return values[size_t(i)]; });
 }
 
 // Shares `extra` samples in proportion to the weights, at most `cap` per pixel (the excess of
@@ -423,9 +469,10 @@ void AdaptiveRenderer::finish_tree(Worker& w, int i, const PixelTree& tree) {
   const Point2i pixel = pixel_of(i);
   const int spp = int(tree.samples.size());
   film_.set_pixel(pixel, value, spp);
+  spp_[size_t(i)] = spp;
+  if (!maps_) return;
   NodeSummary all_samples(quantities_);
   for (const CriterionSample& cs : tree.samples) all_samples.add(cs);
-  spp_[size_t(i)] = spp;
   write_maps(pixel, all_samples, spp, evaluate(w, all_samples, 1));
 }
 
@@ -517,7 +564,10 @@ void AdaptiveRenderer::run_tree_budget() {
 }
 
 RenderStats AdaptiveRenderer::run() {
-  film_.add_channels({"spp", "contrast", "Qc", "Qg"});
+  if (maps_) film_.add_channels({"spp", "contrast", "Qc", "Qg"});
+  if (display_)
+    priority_ = std::make_unique<DisplayPriority>(width_, height_, film_.settings().scale,
+                                                  s_.criterion->count_power());
   spp_.assign(size_t(pixel_count_), 0);
   switch (s_.scheme) {
     case AdaptiveScheme::Batch: run_batch(); break;
