@@ -6,7 +6,7 @@ CMAKE_FLAGS ?=
 # each other's objects.
 export CCACHE_BASEDIR ?= $(CURDIR)
 
-.PHONY: render test deps configure build
+.PHONY: render test deps configure build fuzz
 
 render: build
 	$(BUILD_DIR)/entropic render scenes/cornell-box/scene.pbrt --outfile cornell-box.exr --outfile cornell-box.png
@@ -22,3 +22,13 @@ configure: deps
 
 build: configure
 	cmake --build $(BUILD_DIR) -j $(JOBS)
+
+# The libFuzzer targets (fuzz/) built with clang, AddressSanitizer and UBSan into build-fuzz/,
+# each run for FUZZ_SECONDS (default 60).
+FUZZ_SECONDS ?= 60
+fuzz:
+	bash scripts/install-deps.sh --fuzz
+	CXX=clang++ cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DENTROPIC_FUZZ=ON
+	cmake --build build-fuzz -j $(JOBS) --target fuzz_pbrt_parser fuzz_mgf_reader fuzz_ply_reader \
+	  fuzz_image_reader fuzz_diff_metrics
+	bash scripts/run-fuzzers.sh build-fuzz $(FUZZ_SECONDS)

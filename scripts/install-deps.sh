@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs the Debian packages entropic builds against, only those that are missing.
 # Idempotent: runs `apt-get update` only when something has to be installed.
+# `--fuzz` adds clang, for `make fuzz` (libFuzzer and the sanitizers' runtimes come with it).
 set -euo pipefail
 
 packages=(
@@ -8,6 +9,7 @@ packages=(
   libembree-dev libopenimageio-dev libopenexr-dev libosd-dev libtbb-dev
   libcli11-dev libfmt-dev libgtest-dev libboost-math-dev libboost-random-dev
 )
+if [ "${1:-}" = "--fuzz" ]; then packages+=(clang); fi
 
 missing=()
 for p in "${packages[@]}"; do

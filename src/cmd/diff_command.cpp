@@ -29,6 +29,7 @@ std::string heatmap_description(const DiffOptions& o) {
 }
 
 int run_diff(const DiffOptions& o) {
+  if (!o.heatmap_file.empty()) check_image_writable(o.heatmap_file);
   const Image reference = read_image(o.reference);
   const Image test = read_image(o.test);
   const ImageMetrics m = compare_images(reference, test);
@@ -86,13 +87,19 @@ CLI::App* add_diff_command(CLI::App& app, std::function<int()>& run) {
                                                                : std::string();
       },
       "", "not NaN");
+  const CLI::Validator non_negative(
+      [](std::string& text) {
+        return std::strtod(text.c_str(), nullptr) >= 0 ? std::string()
+                                                        : "must be a number >= 0, got " + text;
+      },
+      "", "non-negative");
   CLI::Option* threshold =
       diff->add_option("--threshold", o->threshold,
                        "exit with status 1 when PSNRp (dB) is lower (inf: identical images)")
           ->check(not_nan);
   diff->add_option("--clamp-sigma", o->clamp_sigma,
                    "heat map colour scale ends at mean + K sigma of the errors")
-      ->check(CLI::NonNegativeNumber & not_nan)
+      ->check(non_negative)
       ->capture_default_str();
   diff->add_flag("--json", o->json, "print the results as one JSON object");
   run = [o, threshold] {

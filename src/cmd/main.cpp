@@ -32,8 +32,12 @@ int main(int argc, char** argv) {
   try {
     app.parse(int(args.size()), args.data());
   } catch (const CLI::ParseError& e) {
-    // CLI11 has its own exit codes per error kind; entropic exits 1 for any bad input.
-    return app.exit(e) == 0 ? 0 : 1;
+    // --help and --list arrive as ParseErrors with exit code 0. CLI11 has its own exit codes
+    // per error kind; entropic exits 1 for any bad input, in its own error format.
+    if (e.get_exit_code() == 0) return app.exit(e);
+    fmt::print(stderr, "<command line>: error: {}\nRun with --help for more information.\n",
+               e.what());
+    return 1;
   }
   try {
     if (list_plugins) {

@@ -95,13 +95,16 @@ int run_render(const RenderArgs& args) {
   if (!args.export_mesh.empty() && !built.integrator->exports_mesh())
     throw_error(FileLoc{}, "--export-mesh needs an integrator that meshes the scene "
                 "(--integrator radiosity)");
+  std::vector<std::string> files = args.outfiles;
+  if (files.empty()) files.push_back(built.scene.film->settings().filename);
+  // A folder that is missing or read-only, or a format nobody writes, is known before the
+  // render and must not cost it.
+  for (const std::string& file : files) check_image_writable(file);
+
   RenderOptions options;
   options.quiet = args.quiet;
   options.export_mesh = args.export_mesh;
   RenderStats stats = built.integrator->render(built.scene, options);
-
-  std::vector<std::string> files = args.outfiles;
-  if (files.empty()) files.push_back(built.scene.film->settings().filename);
   built.scene.film->write(files);
 
   Bounds2i b = built.scene.film->pixel_bounds();

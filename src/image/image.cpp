@@ -94,6 +94,20 @@ const std::array<float, 65536>& srgb_decode_table16() {
 
 }  // namespace
 
+void check_image_writable(const std::string& path) {
+  std::filesystem::path folder = std::filesystem::path(path).parent_path();
+  if (folder.empty()) folder = ".";
+  std::error_code ec;
+  if (!std::filesystem::is_directory(folder, ec))
+    throw_io_error("write", path, fmt::format("the folder '{}' does not exist", folder.string()));
+  if (access(folder.c_str(), W_OK) != 0)
+    throw_io_error("write", path, fmt::format("the folder '{}' is not writable", folder.string()));
+  if (!OIIO::ImageOutput::create(path))
+    throw_io_error("write", path,
+                   fmt::format("no image format is known for the extension '{}'",
+                               std::filesystem::path(path).extension().string()));
+}
+
 void warn_non_finite_texels(Image& image, const std::string& path, const FileLoc& requested_at) {
   size_t count = 0;
   for (float& v : image.data())

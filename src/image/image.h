@@ -39,6 +39,10 @@ class Image {
   std::vector<float> data_;
 };
 
+// Throws std::runtime_error ("cannot write image '<path>': ...") when `path` could not be
+// written: its folder is missing or not writable, or no format writer knows its extension.
+void check_image_writable(const std::string& path);
+
 // Sets every NaN or infinite value of a texture or environment map to 0, which would otherwise
 // turn whole paths into NaN, with one warning at `requested_at` that gives their number.
 void warn_non_finite_texels(Image& image, const std::string& path, const FileLoc& requested_at);

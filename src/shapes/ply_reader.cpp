@@ -349,12 +349,14 @@ PlyMesh read_body(Source& src, const PlyHeader& header, const std::string& path)
 }  // namespace
 
 PlyMesh read_ply(const std::string& path) {
-  std::string data;
   try {
-    data = read_file(path);
+    return parse_ply(read_file(path), path);
   } catch (const FileReadError& e) {
     fail(path, fmt::format("cannot read PLY file: {}", e.what()));
   }
+}
+
+PlyMesh parse_ply(const std::string& data, const std::string& path) {
   PlyHeader header = parse_header(path, data);
   if (header.format == PlyFormat::Ascii) {
     AsciiSource src(path, data, header.data_offset);

@@ -24,5 +24,7 @@ class PlyError : public std::runtime_error {
 
 // Reads the vertex and face elements and skips every other element and property.
 PlyMesh read_ply(const std::string& path);
+// The same for a file's contents; `path` names it in errors.
+PlyMesh parse_ply(const std::string& data, const std::string& path);
 
 }  // namespace entropic
