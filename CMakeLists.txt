@@ -149,9 +149,14 @@ endif()
 
 # --- Fuzz targets -------------------------------------------------------------------------
 if(ENTROPIC_FUZZ)
-  foreach(target pbrt_parser mgf_reader ply_reader image_reader diff_metrics)
+  # target:module, each linked with only the module it exercises
+  foreach(pair pbrt_parser:parser mgf_reader:mgf ply_reader:shapes image_reader:image
+               diff_metrics:image)
+    string(REPLACE ":" ";" parts ${pair})
+    list(GET parts 0 target)
+    list(GET parts 1 module)
     add_executable(fuzz_${target} fuzz/${target}_fuzzer.cpp)
-    entropic_link(fuzz_${target} builder image)
+    entropic_link(fuzz_${target} ${module})
     target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
   endforeach()
 endif()
