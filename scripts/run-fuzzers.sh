@@ -23,6 +23,7 @@ seed ply_reader ply
 seed image_reader png exr hdr pfm
 seed diff_metrics exr
 
+export LSAN_OPTIONS="suppressions=$root/fuzz/lsan.supp${LSAN_OPTIONS:+:$LSAN_OPTIONS}"
 for target in pbrt_parser mgf_reader ply_reader image_reader diff_metrics; do
   dict=()
   case "$target" in

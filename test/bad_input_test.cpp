@@ -27,6 +27,9 @@ struct BadInputCase {
   std::string name, arguments, expected;
 };
 
+// ctest lists the case by its name, not by its bytes.
+void PrintTo(const BadInputCase& c, std::ostream* os) { *os << c.name; }
+
 std::vector<BadInputCase> read_cases() {
   std::ifstream in(kCaseFolder + "/cases.txt");
   std::vector<BadInputCase> cases;
