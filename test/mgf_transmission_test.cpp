@@ -5,6 +5,7 @@
 #include <fstream>
 
 #include "core/math.h"
+#include "mgf/mgf_color.h"
 #include "render_helpers.h"
 
 namespace entropic {
@@ -32,6 +33,29 @@ TEST(MgfTransmission, APaneLetsThroughItsTransmittance) {
   Image image = test::render_file((dir / "view.pbrt").string(), 3, 3, 1024);
   double lamp = 1000 / (kPi * 183.07);
   EXPECT_NEAR(image.at(1, 1, 1) / lamp, 0.94, 0.03);
+  std::string converted = (dir / "converted.pbrt").string();
+  test::convert_scene((dir / "view.pbrt").string(), converted);
+  EXPECT_TRUE(test::images_identical(test::render_file(converted, 3, 3, 64),
+                                     test::render_file((dir / "view.pbrt").string(), 3, 3, 64)));
+  std::filesystem::remove_all(dir);
+}
+
+// The same pane tinted green (ts colour cxy .31 .36): each channel lets through ts times the
+// colour scaled to a largest channel of 1 (green), and the converted scene (the tint
+// extension) renders the same.
+TEST(MgfTransmission, ATintedPaneLetsThroughItsColour) {
+  std::filesystem::path dir = test::scratch_dir("entropic-mgf-tinted-pane");
+  std::string pane = kPane;
+  pane.replace(pane.find("\tts .94 0"), 9, "\tc\n\tcxy .31 .36\n\tts .94 0");
+  std::ofstream(dir / "pane.mgf") << pane;
+  std::ofstream(dir / "view.pbrt") << kView;
+  Image image = test::render_file((dir / "view.pbrt").string(), 3, 3, 1024);
+  double lamp = 1000 / (kPi * 183.07);
+  RGB tint = mgf_color_to_rgb(mgf_color_from_xy(0.31, 0.36), 1);
+  tint = tint / tint.g;
+  ASSERT_LT(tint.r, 0.95f);  // visibly green: the test tells a tint from none
+  for (int c = 0; c < 3; ++c)
+    EXPECT_NEAR(image.at(1, 1, c) / (lamp * tint[c]), 0.94, 0.03) << "channel " << c;
   std::string converted = (dir / "converted.pbrt").string();
   test::convert_scene((dir / "view.pbrt").string(), converted);
   EXPECT_TRUE(test::images_identical(test::render_file(converted, 3, 3, 64),

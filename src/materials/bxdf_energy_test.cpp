@@ -204,7 +204,7 @@ TEST(Energy, ThinDielectricReflectsTheSlabFresnelAndLosesNothing) {
   EXPECT_NEAR(ThinDielectricBxDF::reflectance(1, 1.5f), 0.08 / 1.04, 1e-6);
   EXPECT_NEAR(ThinDielectricBxDF::reflectance(-1, 1.5f), 0.08 / 1.04, 1e-6);
   EXPECT_EQ(ThinDielectricBxDF::reflectance(0.5f, 1), 0);  // index-matched: all goes through
-  ThinDielectricBxDF pane(1.5f);
+  ThinDielectricBxDF pane(1.5f, RGB(1), RGB(1));
   for (float theta : {0.0f, 45.0f, 80.0f, 160.0f}) {
     Vec3 wo = direction_deg(theta, 40);
     float r = ThinDielectricBxDF::reflectance(cos_theta(wo), 1.5f);
@@ -229,6 +229,27 @@ TEST(Energy, ThinDielectricReflectsTheSlabFresnelAndLosesNothing) {
     EXPECT_NEAR(double(reflections) / kN, r, 5 * sd + 1e-9) << "theta " << theta;
   }
   EXPECT_EQ(pane.f(direction_deg(30), direction_deg(150), TransportMode::Radiance), RGB(0));
+}
+
+// The tints scale each lobe's weight and leave the lobe frequencies alone.
+TEST(Energy, ThinDielectricTintsScaleEachLobe) {
+  RGB reflection(0.2f, 0.5f, 1), transmission(1, 0.6f, 0.1f);
+  ThinDielectricBxDF pane(1.5f, reflection, transmission);
+  Vec3 wo = direction_deg(30, 10);
+  auto mirror = pane.sample_f(wo, 0.01f, {0.5f, 0.5f}, TransportMode::Radiance);
+  auto through = pane.sample_f(wo, 0.99f, {0.5f, 0.5f}, TransportMode::Radiance);
+  ASSERT_TRUE(mirror && through);
+  ASSERT_TRUE(mirror->flags & kReflection);
+  ASSERT_TRUE(through->flags & kTransmission);
+  RGB w_r = mirror->f * abs_cos_theta(mirror->wi) / mirror->pdf;
+  RGB w_t = through->f * abs_cos_theta(through->wi) / through->pdf;
+  for (int c = 0; c < 3; ++c) {
+    EXPECT_NEAR(w_r[c], reflection[c], 1e-6f);
+    EXPECT_NEAR(w_t[c], transmission[c], 1e-6f);
+  }
+  float r = ThinDielectricBxDF::reflectance(cos_theta(wo), 1.5f);
+  EXPECT_NEAR(mirror->pdf, r, 1e-6f);
+  EXPECT_NEAR(through->pdf, 1 - r, 1e-6f);
 }
 
 TEST(Energy, ReflectionIsReciprocal) {

@@ -17,12 +17,12 @@ std::optional<BSDFSample> ThinDielectricBxDF::sample_f(const Vec3& wo, float uc,
   BSDFSample s;
   if (uc < r) {  // r + t = 1: the lobes are chosen by their weights
     s.wi = Vec3(-wo.x, -wo.y, wo.z);
-    s.f = RGB(r / abs_cos_theta(s.wi));
+    s.f = reflection_tint_ * (r / abs_cos_theta(s.wi));
     s.pdf = r;
     s.flags = kReflection | kSpecular;
   } else {
     s.wi = -wo;
-    s.f = RGB(t / abs_cos_theta(s.wi));
+    s.f = transmission_tint_ * (t / abs_cos_theta(s.wi));
     s.pdf = t;
     s.flags = kTransmission | kSpecular;
   }

@@ -36,16 +36,30 @@ double thin_dielectric_eta(double slab) {
 
 namespace {
 
+// What a mapping could not keep: approximations to name in the material's warning, and
+// whether a colour left the gamut (one warning for the whole scene).
+struct Notes {
+  std::vector<std::string> text;
+  bool out_of_gamut = false;
+  void push_back(std::string note) { text.push_back(std::move(note)); }
+};
+
 // A reflectance colour as linear sRGB at luminance `coefficient`, scaled down (keeping its
 // hue) when a channel would exceed 1: saturated MGF colours can lie outside sRGB's gamut.
-RGB reflectance(const MgfColor& color, double coefficient, std::vector<std::string>& notes) {
+RGB reflectance(const MgfColor& color, double coefficient, Notes& notes) {
   RGB c = mgf_color_to_rgb(color, coefficient);
   float top = std::max({c.r, c.g, c.b});
   if (top <= 1) return c;
-  notes.push_back(fmt::format("a colour outside the sRGB gamut (reflectance {:.3g}, {:.3g}, "
-                              "{:.3g}) is scaled down to stay at most 1",
-                              c.r, c.g, c.b));
+  notes.out_of_gamut = true;
   return c / top;
+}
+
+// A thin slab's tint: the colour with its largest channel at 1. A tint at luminance 1 would
+// need a channel above 1 for any colour but grey, so the most transmissive channel passes
+// what the grey slab passes and the luminous transmittance becomes ts times the tint's Y.
+RGB tint(const MgfColor& color) {
+  RGB c = mgf_color_to_rgb(color, 1);
+  return c / std::max({c.r, c.g, c.b});
 }
 
 struct Mapping {
@@ -53,7 +67,7 @@ struct Mapping {
   std::vector<Parameter> params;
 };
 
-Mapping opaque_material(const MgfMaterial& m, std::vector<std::string>& notes, const FileLoc& loc) {
+Mapping opaque_material(const MgfMaterial& m, Notes& notes, const FileLoc& loc) {
   if (m.rs > 0 && (m.ni > 0 || m.rd <= 0))
     return {"conductor",
             {rgb_param("reflectance", reflectance(m.rs_color, m.rs, notes), loc),
@@ -68,7 +82,7 @@ Mapping opaque_material(const MgfMaterial& m, std::vector<std::string>& notes, c
 }
 
 // S of the thin mapping: the specular share p's reflection and transmission.
-Mapping specular_part(const MgfMaterial& m, double p, std::vector<std::string>& notes,
+Mapping specular_part(const MgfMaterial& m, double p, Notes& notes,
                       const FileLoc& loc) {
   if (m.ts <= 0)
     return {"conductor",
@@ -76,14 +90,17 @@ Mapping specular_part(const MgfMaterial& m, double p, std::vector<std::string>& 
              float_param("roughness", m.rs_alpha, loc), bool_param("remaproughness", false, loc)}};
   if (m.ts_alpha > 0 || m.rs_alpha > 0)
     notes.push_back("thindielectric is smooth: the specular roughness is dropped");
-  if (!(m.ts_color == MgfColor{}) || (m.rs > 0 && !(m.rs_color == MgfColor{})))
-    notes.push_back("thindielectric has no colour: the specular transmission and reflection "
-                    "are grey");
-  return {"thindielectric", {float_param("eta", thin_dielectric_eta(m.rs / p), loc)}};
+  Mapping slab{"thindielectric", {float_param("eta", thin_dielectric_eta(m.rs / p), loc)}};
+  // Tints only where MGF gives a colour, so that grey panes stay pbrt-v4 files.
+  if (m.rs > 0 && !(m.rs_color == MgfColor{}))
+    slab.params.push_back(rgb_param("reflectance", tint(m.rs_color), loc));
+  if (!(m.ts_color == MgfColor{}))
+    slab.params.push_back(rgb_param("transmittance", tint(m.ts_color), loc));
+  return slab;
 }
 
 // D of the thin mapping: the diffuse share 1 - p, scaled up to carry all of rd and td.
-Mapping diffuse_part(const MgfMaterial& m, double p, std::vector<std::string>& notes,
+Mapping diffuse_part(const MgfMaterial& m, double p, Notes& notes,
                      const FileLoc& loc) {
   double share = 1 - p;
   RGB r = reflectance(m.rd_color, m.rd / share, notes);
@@ -103,7 +120,7 @@ MappedMaterial mapped(Mapping mapping, const FileLoc& loc) {
 }  // namespace
 
 MappedMaterial map_mgf_material(const MgfMaterial& m, const std::string& name, const FileLoc& loc) {
-  std::vector<std::string> notes;
+  Notes notes;
   MappedMaterial out;
   if (m.ts <= 0 && m.td <= 0) {
     out = mapped(opaque_material(m, notes, loc), loc);
@@ -142,7 +159,8 @@ MappedMaterial map_mgf_material(const MgfMaterial& m, const std::string& name, c
                              loc);
     }
   }
-  out.notes = std::move(notes);
+  out.notes = std::move(notes.text);
+  out.out_of_gamut = notes.out_of_gamut;
   return out;
 }
 

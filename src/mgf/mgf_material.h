@@ -29,13 +29,16 @@ struct MgfMaterial {
 // for 5 mm of the medium, are not represented). Any other transmitting surface is thin (MGF's
 // `sides 2`, or no index), and is split by the share p = rs + ts of specular scattering:
 //   specular part S: "thindielectric" whose slab reflectance at normal incidence is rs / p
-//                    (so it transmits ts / p); "conductor" (rs colour) when ts = 0
+//                    (so it transmits ts / p), tinted by the rs and ts colours with their
+//                    largest channel at 1 (entropic's extension; no tint for grey), so that
+//                    a coloured pane transmits ts times its tint's luminance; "conductor"
+//                    (rs colour) when ts = 0
 //   diffuse part D:  "diffusetransmission" reflectance rd / (1 - p), transmittance
 //                    td / (1 - p); "diffuse" when td = 0
 // and the material is "mix" of D and S with amount p (S with probability p), whose mean is
 // MGF's rd + td + rs + ts at normal incidence; S or D alone when the other has no share.
 // Roughness is the RMS slope used directly as the microfacet alpha (remaproughness false).
-// Reflectance colours outside the sRGB gamut are scaled down into it (notes say so).
+// Reflectance colours outside the sRGB gamut are scaled down into it (out_of_gamut says so).
 struct MappedMaterial {
   struct Part {  // a named material that "mix" refers to, to define before it
     std::string name;
@@ -45,6 +48,7 @@ struct MappedMaterial {
   ParamDict params;
   std::vector<Part> parts;
   std::vector<std::string> notes;  // what the mapping could not keep, for a warning
+  bool out_of_gamut = false;       // a colour was scaled down into the sRGB gamut
 };
 // `name` makes the parts' names ("<name>-specular", "<name>-diffuse"), which must be unique
 // in the scene.

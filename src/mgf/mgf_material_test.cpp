@@ -89,8 +89,31 @@ TEST(MgfMaterial, ColoursOutsideTheGamutStayBelowOne) {
   EXPECT_EQ(d.type, "diffuse");
   EXPECT_NEAR(number(d.params, "reflectance", 0), 1, 1e-6);
   EXPECT_LT(number(d.params, "reflectance", 1), 0.05);
-  ASSERT_EQ(d.notes.size(), 1u);
-  EXPECT_NE(d.notes[0].find("outside the sRGB gamut"), std::string::npos);
+  EXPECT_TRUE(d.notes.empty());  // the reader warns once for the whole scene
+  EXPECT_TRUE(d.out_of_gamut);
+}
+
+// A green-tinted pane: the slab's lobes carry the ts and rs colours with their largest
+// channel at 1 (a luminance-1 tint would need a channel above 1); a grey pane has no tint (a
+// plain pbrt-v4 material).
+TEST(MgfMaterial, ATintedPaneKeepsItsColours) {
+  MgfMaterial m;
+  m.ts = 0.9, m.rs = 0.1;
+  m.ts_color = mgf_color_from_xy(0.31, 0.36), m.rs_color = mgf_color_from_xy(0.31, 0.31);
+  MappedMaterial g = map_mgf_material(m, "x", {});
+  EXPECT_EQ(g.type, "thindielectric");
+  EXPECT_FALSE(g.out_of_gamut);
+  RGB green = mgf_color_to_rgb(m.ts_color, 1), blue = mgf_color_to_rgb(m.rs_color, 1);
+  for (int c = 0; c < 3; ++c) {
+    EXPECT_NEAR(number(g.params, "transmittance", size_t(c)), green[c] / green.g, 1e-6);
+    EXPECT_NEAR(number(g.params, "reflectance", size_t(c)), blue[c] / blue.b, 1e-6);
+  }
+  EXPECT_LT(number(g.params, "transmittance", 0), 0.95);  // visibly tinted
+  EXPECT_LT(number(g.params, "reflectance", 1), 0.95);
+  m.ts_color = m.rs_color = MgfColor{};
+  MappedMaterial grey = map_mgf_material(m, "x", {});
+  EXPECT_EQ(grey.params.find("transmittance"), nullptr);
+  EXPECT_EQ(grey.params.find("reflectance"), nullptr);
 }
 
 TEST(MgfMaterial, MoreThanEverythingIsScaledDown) {

@@ -117,6 +117,9 @@ class Reader {
   size_t unknown_entities_ = 0;  // lines ignored, the first of them at first_unknown_
   FileLoc first_unknown_;
   std::string first_unknown_word_;
+  size_t out_of_gamut_ = 0;  // materials with a colour scaled into the gamut, the first here:
+  FileLoc first_out_of_gamut_;
+  std::string first_out_of_gamut_name_;
 };
 
 MgfScene Reader::take() {
@@ -124,6 +127,10 @@ MgfScene Reader::take() {
     warn(first_unknown_, "unknown MGF entity '{}' ignored; {} line{} with unknown entities in "
                          "all (--mgf-strict makes them errors)",
          first_unknown_word_, unknown_entities_, unknown_entities_ == 1 ? "" : "s");
+  if (out_of_gamut_ > 0)
+    warn(first_out_of_gamut_, "MGF material {} has a colour outside the sRGB gamut; {} material{} "
+                              "in all scaled down (hue kept) to reflect at most 1",
+         first_out_of_gamut_name_, out_of_gamut_, out_of_gamut_ == 1 ? "" : "s");
   return std::move(scene_);
 }
 
@@ -428,13 +435,14 @@ int Reader::material_index(const FileLoc& at) {
   for (size_t i = 0; i < scene_.materials.size(); ++i)
     if (scene_.materials[i] == m) return last_material_ = int(i);
   scene_.materials.push_back(m);
-  std::vector<std::string> notes = map_mgf_material(m, "", at).notes;
-  if (!notes.empty()) {
-    std::string name = materials_.current_name.empty() ? "(unnamed)" : "'" + materials_.current_name + "'";
+  MappedMaterial mapped = map_mgf_material(m, "", at);
+  std::string name = materials_.current_name.empty() ? "(unnamed)" : "'" + materials_.current_name + "'";
+  if (!mapped.notes.empty()) {
     std::string text;
-    for (const std::string& n : notes) text += (text.empty() ? "" : "; ") + n;
+    for (const std::string& n : mapped.notes) text += (text.empty() ? "" : "; ") + n;
     warn(at, "MGF material {} approximated: {}", name, text);
   }
+  if (mapped.out_of_gamut && out_of_gamut_++ == 0) first_out_of_gamut_ = at, first_out_of_gamut_name_ = name;
   return last_material_ = int(scene_.materials.size() - 1);
 }
 

@@ -204,6 +204,15 @@ TEST(MgfReader, ApproximatedMaterialsAreNamed) {
                     "smooth: the specular roughness is dropped\n");
 }
 
+// Colours outside the sRGB gamut warn once for the scene, at the first such material.
+TEST(MgfReader, ColoursOutsideTheGamutWarnOnce) {
+  EXPECT_EQ(warnings_of(std::string(kTriangle) + "m red =\n\tc\n\tcxy .64 .33\n\trd .8\nf a b c\n" +
+                        "m blue =\n\tc\n\tcxy .15 .06\n\trd .5\nf a b c\n" +
+                        "m grey =\n\trd .5\nf a b c\n"),
+            kData + "test.mgf:11: warning: MGF material 'red' has a colour outside the sRGB gamut; "
+                    "2 materials in all scaled down (hue kept) to reflect at most 1\n");
+}
+
 TEST(MgfReader, AnObjectLeftOpenWarns) {
   EXPECT_EQ(warnings_of(std::string(kTriangle) + "o table\no leg\nf a b c\no\n"),
             kData + "test.mgf:10: warning: 'o' not ended: the file ends with object 'table' open\n");
