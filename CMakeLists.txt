@@ -35,6 +35,7 @@ find_package(fmt REQUIRED)
 find_package(GTest REQUIRED)
 find_package(Boost REQUIRED)
 find_package(PkgConfig REQUIRED)
+find_package(ZLIB REQUIRED)
 # The OpenImageIO CMake config names a missing /usr/include/opencv4; pkg-config does not.
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 # OpenSubdiv's CMake config names a static library Debian does not ship.
@@ -99,7 +100,7 @@ function(entropic_link target)
   endforeach()
 endfunction()
 
-entropic_module(core Boost::headers)
+entropic_module(core Boost::headers ZLIB::ZLIB)
 entropic_module(image core PkgConfig::OIIO OpenEXR::OpenEXR)
 entropic_module(parser core)
 entropic_module(mgf core parser)

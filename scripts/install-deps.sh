@@ -7,7 +7,7 @@ set -euo pipefail
 packages=(
   build-essential cmake ninja-build ccache pkg-config
   libembree-dev libopenimageio-dev libopenexr-dev libosd-dev libtbb-dev
-  libcli11-dev libfmt-dev libgtest-dev libboost-math-dev libboost-random-dev
+  libcli11-dev libfmt-dev libgtest-dev libboost-math-dev libboost-random-dev zlib1g-dev
 )
 if [ "${1:-}" = "--fuzz" ]; then packages+=(clang); fi
 

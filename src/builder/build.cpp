@@ -60,6 +60,13 @@ class MaterialTable {
     return default_;
   }
 
+  // Every Material and MakeNamedMaterial of the scene, used or not, so that an error in any
+  // of them is reported when the scene loads (as pbrt-v4 does), not when a shape first uses it.
+  void create_all() {
+    for (size_t i = 0; i < description_.materials.size(); ++i) resolve(MaterialRef{int(i), {}, {}});
+    for (const auto& [name, e] : description_.named_materials) named(name, e.loc);
+  }
+
   // What a shape's surface uses: the material, or with --diffuse-only its diffuse version.
   std::shared_ptr<const Material> for_shape(const MaterialRef& ref) {
     std::shared_ptr<const Material> m = resolve(ref);
@@ -144,6 +151,7 @@ BuiltScene build_scene(const SceneDescription& d) {
 
   NamedTextures textures = create_textures(d);
   MaterialTable materials(d, textures);
+  materials.create_all();
 
   std::vector<Primitive> world;
   for (const ShapeEntity& s : d.shapes) add_shape(d, s, textures, materials, world, &scene.lights);

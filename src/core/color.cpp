@@ -44,7 +44,9 @@ struct NamedSpectrum {
 };
 
 // Optical constants at roughly 630, 532 and 465 nm (published measurements of the pure metals
-// and Schott glass catalogue indices at 587.6 nm); RGB approximations, not the spectra.
+// and Schott glass catalogue indices n_d at 587.6 nm); RGB approximations, not the spectra.
+// pbrt-v4's "glass-F5", "glass-F10" and "glass-F11" hold the dense flints SF5, SF10 and SF11,
+// so those names get SF5's, SF10's and SF11's n_d.
 const NamedSpectrum kNamed[] = {
     {"metal-Cu-eta", {0.200f, 0.924f, 1.102f}},   {"metal-Cu-k", {3.912f, 2.452f, 2.142f}},
     {"metal-Au-eta", {0.143f, 0.374f, 1.442f}},   {"metal-Au-k", {3.983f, 2.385f, 1.603f}},
@@ -55,7 +57,8 @@ const NamedSpectrum kNamed[] = {
     {"metal-TiO2-eta", {2.874f, 2.964f, 3.100f}}, {"metal-TiO2-k", {0.0f, 0.0f, 0.0f}},
     {"glass-BK7", RGB(1.5168f)},                  {"glass-BAF10", RGB(1.6700f)},
     {"glass-FK51A", RGB(1.4866f)},                {"glass-LASF9", RGB(1.8503f)},
-    {"glass-F5", RGB(1.6034f)},                   {"stdillum-D65", RGB(1.0f)},
+    {"glass-F5", RGB(1.6727f)},                   {"glass-F10", RGB(1.7283f)},
+    {"glass-F11", RGB(1.7847f)},                  {"stdillum-D65", RGB(1.0f)},
     {"stdillum-E", RGB(1.0f)},
     {"stdillum-A", RGB(0.0f)},  // computed from the 2856 K blackbody below
 };

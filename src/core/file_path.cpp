@@ -1,5 +1,7 @@
 #include "core/file_path.h"
 
+#include "core/gzip.h"
+
 #include <fmt/format.h>
 #include <unistd.h>
 
@@ -29,6 +31,7 @@ std::string read_file(const std::string& path) {
   std::string text(size_t(size), '\0');
   in.seekg(0);
   if (!in.read(text.data(), std::streamsize(size))) fail("the read stopped early");
+  if (is_gzip_name(path)) return gunzip(text);
   return text;
 }
 

@@ -18,7 +18,8 @@ class FileReadError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// The whole contents of the file in one read (scene and mesh files run to gigabytes).
+// The whole contents of the file in one read (scene and mesh files run to gigabytes),
+// decompressed when its name ends in ".gz", as pbrt-v4 does for scene and PLY files.
 std::string read_file(const std::string& path);
 
 // "dir/stem.tmp-<pid>.ext" for "dir/stem.ext": in the same folder, so that renaming it onto

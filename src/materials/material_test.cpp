@@ -108,6 +108,10 @@ TEST(Material, DielectricEtaAsFloatOrSpectrum) {
   auto bk7 = f.make("dielectric", {string_param(ParamType::Spectrum, "eta", {"glass-BK7"})});
   EXPECT_NEAR(reflect_probability(bk7->bsdf(hit(), 0.5f, scratch)),
               sqr(0.5168f / 2.5168f), 1e-6f);
+  // pbrt-v4's glass-F11 is Schott's SF11, n_d = 1.78472.
+  auto sf11 = f.make("dielectric", {string_param(ParamType::Spectrum, "eta", {"glass-F11"})});
+  EXPECT_NEAR(reflect_probability(sf11->bsdf(hit(), 0.5f, scratch)),
+              sqr(0.7847f / 2.7847f), 1e-6f);
   auto water = f.make("dielectric", {number_param(ParamType::Float, "eta", {1.33})});
   EXPECT_NEAR(reflect_probability(water->bsdf(hit(), 0.5f, scratch)),
               sqr(0.33f / 2.33f), 1e-6f);
