@@ -23,8 +23,9 @@ constexpr float kAlbedo = 0.8f, kEmission = 0.5f;
 bool computes_radiance(const std::string& integrator) { return integrator != "ambientocclusion"; }
 
 // `max_depth` < 0: an integrator without a depth limit (radiosity), at its own defaults.
-Image closed_furnace(const std::string& integrator, int max_depth) {
-  std::string depth = max_depth >= 0 ? "\"integer maxdepth\" [ " + std::to_string(max_depth) + " ]" : "";
+Image closed_furnace(const std::string& integrator, int max_depth, const std::string& extra = "") {
+  std::string depth = max_depth >= 0 ? "\"integer maxdepth\" [ " + std::to_string(max_depth) + " ] " : "";
+  depth += extra;
   return render_scene_text(R"(
 LookAt 0 0 0  0 0 -1  0 1 0
 Camera "perspective" "float fov" [ 60 ]
@@ -49,6 +50,10 @@ TEST(ClosedFurnace, EveryPixelIsEmissionOverOneMinusAlbedo) {
     if (!computes_radiance(info->name)) continue;
     ++tested;
     std::vector<int> depths = {0, 3, 200};
+    // A random walk's throughput has a second moment of 8 rho^2 / 3 > 1 per bounce here
+    // (uniform sphere directions, half of them below the surface): its variance grows without
+    // bound with the depth, so only shallow walks can be checked in finite time.
+    if (info->name == "randomwalk") depths = {0, 1, 3};
     // Without a depth limit (radiosity): the limit L / (1 - rho), which 0.8^201 does not change.
     if (!declared_param(info, "maxdepth")) depths = {-1};
     for (int max_depth : depths) {
@@ -60,6 +65,18 @@ TEST(ClosedFurnace, EveryPixelIsEmissionOverOneMinusAlbedo) {
     }
   }
   EXPECT_GT(tested, 0);
+}
+
+// simplepath's other strategies, emission found by BSDF or uniform-sphere sampling, reach the
+// same partial sums (at maxdepth 3, where uniform directions keep a finite variance).
+TEST(ClosedFurnace, SimplePathWithoutLightOrBsdfSamplingAgrees) {
+  float expected = kEmission * (1 - std::pow(kAlbedo, 4.0f)) / (1 - kAlbedo);
+  for (const char* options : {"\"bool samplelights\" false",
+                              "\"bool samplebsdf\" false",
+                              "\"bool samplelights\" false \"bool samplebsdf\" false"}) {
+    RGB m = mean_rgb(closed_furnace("simplepath", 3, options));
+    EXPECT_NEAR(m.g, expected, 0.01f * expected) << options;
+  }
 }
 
 }  // namespace

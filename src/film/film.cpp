@@ -91,7 +91,8 @@ Image Film::image() const {
   Image image(b.width(), b.height(), std::move(names));
   for (int y = b.min.y; y < b.max.y; ++y)
     for (int x = b.min.x; x < b.max.x; ++x) {
-      image.set_rgb(x - b.min.x, y - b.min.y, pixel_rgb({x, y}) * settings_.scale);
+      image.set_rgb(x - b.min.x, y - b.min.y,
+                    settings_.white_balance(pixel_rgb({x, y}) * settings_.scale));
       for (size_t c = 0; c < extra_names_.size(); ++c)
         image.at(x - b.min.x, y - b.min.y, 3 + int(c)) = channel({x, y}, int(c));
     }

@@ -8,6 +8,7 @@
 #include "core/math.h"
 #include "core/registry.h"
 #include "core/rgb.h"
+#include "film/white_balance.h"
 #include "filters/filter.h"
 #include "image/image.h"
 
@@ -19,6 +20,7 @@ struct FilmSettings {
                                    // empty means the whole image
   std::string filename = "pbrt.exr";
   float scale = 1;                 // exposure: iso / 100 (pbrt-v4's imaging ratio)
+  ColorMatrix white_balance;       // applied to the written image (identity: none)
   float max_component = kInfinity; // per-sample clamp of the RGB components
   // Also write each extra channel as a heat map PNG beside the image ("out.exr" ->
   // "out.spp.png"), in thermal colours clamped at 3 sigma, with a colour bar.
@@ -89,5 +91,11 @@ struct FilmContext {
 
 using FilmRegistry = Registry<std::shared_ptr<Film>, FilmContext>;
 FilmRegistry& film_registry();
+
+// The "rgb" film's parameters and factory (rgb_film.cpp), shared by the films that entropic
+// renders as rgb films ("spectral", "gbuffer"), which add parameters of their own.
+// `extra` follows the rgb film's own parameters.
+std::vector<ParamSpec> rgb_film_params(std::vector<ParamSpec> extra = {});
+std::shared_ptr<Film> create_rgb_film(const ParamDict& params, const FilmContext& ctx);
 
 }  // namespace entropic

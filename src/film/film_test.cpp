@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <filesystem>
 
+#include "core/color.h"
 #include "core/test_params.h"
 
 namespace entropic {
@@ -262,9 +263,85 @@ TEST(RgbFilm, ParameterErrors) {
   Parameter name =
       make_string_param(ParamType::String, "filename", {""}, test_file_loc("s.pbrt", 12, 5));
   EXPECT_EQ(rgb_error({name}), "s.pbrt:12:5: error: filename must not be empty");
-  EXPECT_EQ(rgb_error({param(ParamType::Float, "whitebalance", {6500}, 13)})
-                .rfind("s.pbrt:13:5: error: unknown parameter 'whitebalance' for film 'rgb'", 0),
-            0u);
+  EXPECT_EQ(rgb_error({param(ParamType::Float, "whitebalance", {-1}, 13)}),
+            "s.pbrt:13:5: error: whitebalance must be 0 (none) or a colour temperature in "
+            "kelvin, got -1");
+  Parameter sensor = make_string_param(ParamType::String, "sensor", {"canon_eos_100d"},
+                                       test_file_loc("s.pbrt", 14, 5));
+  EXPECT_EQ(rgb_error({sensor}),
+            "s.pbrt:14:5: error: sensor 'canon_eos_100d' is a measured camera response, which "
+            "entropic does not ship; available: cie1931");
+}
+
+// The CIE daylight locus at the nominal temperatures of D65 and D50 (6504 K and 5003 K on
+// the revised radiation constant) gives their tabulated chromaticities (CIE 15).
+TEST(WhiteBalance, DaylightLocusHitsD65AndD50) {
+  Point2 d65 = daylight_chromaticity(6504), d50 = daylight_chromaticity(5003);
+  EXPECT_NEAR(d65.x, 0.3127, 2e-4);
+  EXPECT_NEAR(d65.y, 0.3291, 2e-4);
+  EXPECT_NEAR(d50.x, 0.3457, 2e-4);
+  EXPECT_NEAR(d50.y, 0.3585, 2e-4);
+}
+
+// Balancing for a light makes that light's colour grey of the same luminance: a blackbody
+// below 4000 K (pbrt-v4's choice there), and D65 at 6500 K, whose colour in entropic's RGB
+// (where equal energy is grey) is xyz_to_linear_srgb(D65) / xyz_to_linear_srgb(E).
+TEST(WhiteBalance, TheBalancedLightComesOutGrey) {
+  auto luminance = [](const RGB& c) { return 0.2126 * c.r + 0.7152 * c.g + 0.0722 * c.b; };
+  RGB warm = blackbody_rgb(3000.0f * 1.4388f / 1.4380f);
+  RGB balanced = white_balance(3000)(warm);
+  EXPECT_LT(warm.b, 0.6f * warm.r);  // far from grey before
+  for (int c = 0; c < 3; ++c) EXPECT_NEAR(balanced[c] / balanced.g, 1, 1e-4) << c;
+  RGB e = xyz_to_linear_srgb(1, 1, 1), d65 = xyz_to_linear_srgb(0.3127 / 0.3290, 1, 0.3583 / 0.3290);
+  RGB daylight(d65.r / e.r, d65.g / e.g, d65.b / e.b);
+  RGB grey = white_balance(6500)(daylight);
+  for (int c = 0; c < 3; ++c) EXPECT_NEAR(grey[c] / grey.g, 1, 2e-3) << c;
+  // Bradford keeps the white's luminance only approximately (its Y row is not exact).
+  EXPECT_NEAR(luminance(grey) / luminance(daylight), 1, 0.02);
+}
+
+// The film writes balanced colours; 0 (the default) leaves them alone.
+TEST(WhiteBalance, TheFilmAppliesIt) {
+  EXPECT_TRUE(make_rgb({})->settings().white_balance.is_identity());
+  auto film = make_rgb({param(ParamType::Integer, "xresolution", {1}, 2),
+                        param(ParamType::Integer, "yresolution", {1}, 3),
+                        param(ParamType::Float, "whitebalance", {3000}, 4)});
+  RGB warm = blackbody_rgb(3000.0f * 1.4388f / 1.4380f);
+  film->add_sample({0, 0}, warm, 1);
+  Image image = film->image();
+  EXPECT_NEAR(image.at(0, 0, 2) / image.at(0, 0, 0), 1, 1e-4);
+}
+
+// pbrt-v4's spectral and gbuffer films are rgb films here (with a warning), taking the rgb
+// film's parameters and checking their own.
+TEST(ApproximatedFilms, SpectralAndGbufferAreRgbFilmsThatCheckTheirParameters) {
+  FileLoc loc = test_file_loc("s.pbrt", 1, 1);
+  auto make = [&](const std::string& name, std::vector<Parameter> params) {
+    return film_registry().create(name, ParamDict(std::move(params), loc), FilmContext{box()}, loc);
+  };
+  auto error = [&](const std::string& name, std::vector<Parameter> params) -> std::string {
+    try {
+      make(name, std::move(params));
+    } catch (const SceneError& e) {
+      return e.what();
+    }
+    return "no error";
+  };
+  auto spectral = make("spectral", {param(ParamType::Integer, "nbuckets", {4}, 2),
+                                    param(ParamType::Float, "iso", {200}, 3)});
+  EXPECT_EQ(spectral->settings().scale, 2);
+  EXPECT_EQ(error("spectral", {param(ParamType::Integer, "nbuckets", {0}, 4)}),
+            "s.pbrt:4:5: error: nbuckets must be at least 1, got 0");
+  EXPECT_EQ(error("spectral", {param(ParamType::Float, "lambdamin", {900}, 5)}),
+            "s.pbrt:1:1: error: lambdamin and lambdamax need 0 < lambdamin < lambdamax, got 900 "
+            "and 830");
+  Parameter world = make_string_param(ParamType::String, "coordinatesystem", {"world"},
+                                      test_file_loc("s.pbrt", 6, 5));
+  EXPECT_EQ(make("gbuffer", {world})->full_resolution(), (Point2i{1280, 720}));
+  Parameter object = make_string_param(ParamType::String, "coordinatesystem", {"object"},
+                                       test_file_loc("s.pbrt", 7, 5));
+  EXPECT_EQ(error("gbuffer", {object}),
+            "s.pbrt:7:5: error: coordinatesystem 'object' is unknown; available: camera, world");
 }
 
 }  // namespace

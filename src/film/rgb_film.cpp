@@ -1,7 +1,8 @@
 // The "rgb" film of pbrt-v4: image resolution, crop window or pixel bounds, exposure and
-// per-sample clamping. entropic renders RGB directly, so there is no sensor or white balance
-// ("sensor", "whitebalance" are not accepted), and it has no camera exposure time, so pbrt-v4's
-// imaging ratio (exposure time * ISO / 100 with the default "cie1931" sensor) is ISO / 100.
+// per-sample clamping, white balance. entropic renders RGB directly, so of pbrt-v4's sensors only
+// the default "cie1931" (the CIE observer itself) exists: the others are measured camera
+// responses that entropic does not ship. It has no camera exposure time, so pbrt-v4's imaging
+// ratio (exposure time * ISO / 100 with the "cie1931" sensor) is ISO / 100.
 // Unlike pbrt-v4, which clamps or swaps out-of-range crop windows and pixel bounds with a
 // warning, entropic rejects them: a silently different crop is rarely what was meant.
 #include <fmt/format.h>
@@ -51,6 +52,8 @@ Bounds2i pixel_bounds(const Parameter& p, const std::vector<int>& v, Point2i res
   return b;
 }
 
+}  // namespace
+
 std::shared_ptr<Film> create_rgb_film(const ParamDict& params, const FilmContext& ctx) {
   FilmSettings s;
   s.full_resolution = {read_resolution(params, "xresolution", 1280),
@@ -81,6 +84,18 @@ std::shared_ptr<Film> create_rgb_film(const ParamDict& params, const FilmContext
   if (!(iso > 0)) throw_error(params.find("iso")->loc, "iso must be positive, got {}", iso);
   s.scale = iso / 100;
 
+  std::string sensor = params.get_string("sensor", "cie1931");
+  if (sensor != "cie1931")
+    throw_error(params.find("sensor")->loc,
+                "sensor '{}' is a measured camera response, which entropic does not ship; "
+                "available: cie1931",
+                sensor);
+  float kelvin = params.get_float("whitebalance", 0);
+  if (!(kelvin >= 0))
+    throw_error(params.find("whitebalance")->loc,
+                "whitebalance must be 0 (none) or a colour temperature in kelvin, got {}", kelvin);
+  if (kelvin > 0) s.white_balance = white_balance(kelvin);
+
   s.max_component = params.get_float("maxcomponentvalue", kInfinity);
   if (!(s.max_component > 0))
     throw_error(params.find("maxcomponentvalue")->loc,
@@ -95,25 +110,38 @@ std::shared_ptr<Film> create_rgb_film(const ParamDict& params, const FilmContext
   return std::make_shared<Film>(std::move(s), ctx.filter);
 }
 
+std::vector<ParamSpec> rgb_film_params(std::vector<ParamSpec> extra) {
+  std::vector<ParamSpec> specs{
+          {"xresolution", "integer", "1280", "image width in pixels"},
+          {"yresolution", "integer", "720", "image height in pixels"},
+          {"filename", "string", "pbrt.exr", "output file; the extension picks the format"},
+          {"cropwindow", "float", "0 1 0 1",
+           "x0 x1 y0 y1 in [0,1]: the part of the image rendered (pixel edges round up)"},
+          {"pixelbounds", "integer", "0 xresolution 0 yresolution",
+           "x0 x1 y0 y1: the pixels rendered, half-open; cropwindow wins over it"},
+          {"iso", "float", "100", "exposure: pixel values are scaled by iso / 100"},
+          {"sensor", "string", "cie1931",
+           "the sensor's response; only cie1931 (the CIE observer) is available"},
+          {"whitebalance", "float", "0",
+           "colour temperature (K) of the light that comes out grey; 0: no balance"},
+          {"maxcomponentvalue", "float", "inf",
+           "a sample whose largest RGB component exceeds this is scaled down to it"},
+          {"savefp16", "bool", "true",
+           "accepted for pbrt-v4 scenes; entropic always writes 32-bit floats"},
+          {"writemaps", "bool", "false",
+           "entropic: also write the adaptive sampler's maps (spp, contrast, Qc, Qg) as "
+           "heat-map PNGs beside the image, e.g. out.spp.png"}};
+  specs.insert(specs.end(), extra.begin(), extra.end());
+  return specs;
+}
+
+namespace {
+
 const Registrar kRegistrar(
     film_registry(),
     PluginInfo{"", "rgb",
                "RGB film: filtered pixel estimates written as 32-bit float EXR or 8-bit sRGB",
-               {{"xresolution", "integer", "1280", "image width in pixels"},
-                {"yresolution", "integer", "720", "image height in pixels"},
-                {"filename", "string", "pbrt.exr", "output file; the extension picks the format"},
-                {"cropwindow", "float", "0 1 0 1",
-                 "x0 x1 y0 y1 in [0,1]: the part of the image rendered (pixel edges round up)"},
-                {"pixelbounds", "integer", "0 xresolution 0 yresolution",
-                 "x0 x1 y0 y1: the pixels rendered, half-open; cropwindow wins over it"},
-                {"iso", "float", "100", "exposure: pixel values are scaled by iso / 100"},
-                {"maxcomponentvalue", "float", "inf",
-                 "a sample whose largest RGB component exceeds this is scaled down to it"},
-                {"savefp16", "bool", "true",
-                 "accepted for pbrt-v4 scenes; entropic always writes 32-bit floats"},
-                {"writemaps", "bool", "false",
-                 "entropic: also write the adaptive sampler's maps (spp, contrast, Qc, Qg) as "
-                 "heat-map PNGs beside the image, e.g. out.spp.png"}}},
+               rgb_film_params()},
     create_rgb_film);
 
 }  // namespace

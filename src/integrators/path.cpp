@@ -6,16 +6,13 @@
 
 #include "core/rng.h"
 #include "core/sampling.h"
+#include "integrators/light_sample.h"
 #include "integrators/ray_integrator.h"
 #include "lights/light_sampler.h"
 #include "scene/scene.h"
 
 namespace entropic {
 namespace {
-
-// A stable per-hit value for stochastic material choices (mix), independent of the sampler's
-// dimension order: a hash of the hit position and direction.
-float material_choice(const SurfaceInteraction& si) { return hash_float(si.p, si.wo); }
 
 class PathIntegrator final : public RayIntegrator {
  public:
@@ -46,21 +43,11 @@ class PathIntegrator final : public RayIntegrator {
 RGB PathIntegrator::sample_direct(const Scene& scene, const SurfaceInteraction& si,
                                   const BSDF& bsdf, Sampler& sampler,
                                   RayCounters& counters) const {
-  float ul = sampler.get_1d();
-  Point2 u = sampler.get_2d();
-  auto sampled = light_sampler_->sample(ul);
-  if (!sampled) return RGB(0);
-  LightSampleContext ctx{si.p, si.n, si.ns};
-  auto ls = sampled->light->sample_li(ctx, u);
-  if (!ls || ls->L.is_black() || ls->pdf == 0) return RGB(0);
-  RGB f = bsdf.f(si.wo, ls->wi) * abs_dot(ls->wi, si.ns);
-  if (f.is_black()) return RGB(0);
-  ++counters.shadow_rays;
-  if (scene.occluded(si.spawn_ray_to(ls->p_light))) return RGB(0);
-  float light_pdf = sampled->pmf * ls->pdf;
-  if (sampled->light->is_delta()) return f * ls->L / light_pdf;
-  float w = power_heuristic(1, light_pdf, 1, bsdf.pdf(si.wo, ls->wi));
-  return f * ls->L * (w / light_pdf);
+  auto ls = sample_one_light(scene, *light_sampler_, si, bsdf, sampler, counters);
+  if (!ls) return RGB(0);
+  if (ls->is_delta) return ls->f_cos_L / ls->light_pdf;
+  float w = power_heuristic(1, ls->light_pdf, 1, bsdf.pdf(si.wo, ls->wi));
+  return ls->f_cos_L * (w / ls->light_pdf);
 }
 
 RGB PathIntegrator::Li(const Scene& scene, const Ray& camera_ray, Sampler& sampler,
@@ -95,10 +82,7 @@ RGB PathIntegrator::Li(const Scene& scene, const Ray& camera_ray, Sampler& sampl
       if (!Le.is_black()) L += beta * Le * emission_weight(si->area_light, &*si);
     }
 
-    const Material* material = si->material;
-    BSDF bsdf = material ? material->bsdf(*si, material->uses_choice() ? material_choice(*si) : 0,
-                                          scratch)
-                         : BSDF();
+    BSDF bsdf = surface_bsdf(*si, scratch);
     if (!bsdf) {  // "interface": continue the ray as if the surface were not there
       ray = si->spawn_ray(ray.d);
       continue;

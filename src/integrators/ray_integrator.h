@@ -6,8 +6,10 @@
 
 #include "core/interaction.h"
 #include "core/rgb.h"
+#include "core/rng.h"
 #include "core/scratch.h"
 #include "integrators/integrator.h"
+#include "materials/material.h"
 #include "samplers/sampler.h"
 
 namespace entropic {
@@ -39,6 +41,15 @@ inline void record_first_hit(FirstHit*& first_hit, const SurfaceInteraction& si,
   first_hit->distance = si.t * len;
   first_hit->cos_theta = abs_dot(si.n, ray.d) / len;
   first_hit = nullptr;
+}
+
+// The BSDF at a hit; empty for surfaces without one ("interface"), which rays pass through.
+// Stochastic material choices (mix) use a hash of the hit position and direction, so that they
+// do not depend on the sampler's dimension order.
+inline BSDF surface_bsdf(const SurfaceInteraction& si, ScratchBuffer& scratch) {
+  const Material* material = si.material;
+  if (!material) return BSDF();
+  return material->bsdf(si, material->uses_choice() ? hash_float(si.p, si.wo) : 0, scratch);
 }
 
 class RayIntegrator : public Integrator {

@@ -1,0 +1,27 @@
+// Next-event estimation shared by the path tracers: one light chosen by a light sampler,
+// sampled from a surface point and tested for visibility.
+#pragma once
+
+#include <optional>
+
+#include "integrators/ray_integrator.h"
+#include "lights/light_sampler.h"
+#include "materials/bsdf.h"
+#include "scene/scene.h"
+
+namespace entropic {
+
+struct UnoccludedLightSample {
+  RGB f_cos_L;      // BSDF * |cos| * incident radiance: the contribution times light_pdf
+  Vec3 wi;          // towards the light
+  float light_pdf;  // of choosing the light and this point on it (solid angle)
+  bool is_delta;    // a point or directional light, which only light sampling can find
+};
+
+// Draws a light and a point on it (one 1D and one 2D sample, always, so that dimensions stay
+// aligned), or nothing when the light gives no visible contribution.
+std::optional<UnoccludedLightSample> sample_one_light(const Scene& scene, const LightSampler& lights,
+                                                      const SurfaceInteraction& si, const BSDF& bsdf,
+                                                      Sampler& sampler, RayCounters& counters);
+
+}  // namespace entropic
