@@ -34,6 +34,8 @@ find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(GTest REQUIRED)
 find_package(Boost REQUIRED)
+find_package(tomlplusplus 3 REQUIRED)   # regression suite files (Debian's shared library)
+find_package(nlohmann_json 3 REQUIRED)  # regression results, read back by --compare
 find_package(PkgConfig REQUIRED)
 # The OpenImageIO CMake config names a missing /usr/include/opencv4; pkg-config does not.
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
@@ -116,7 +118,9 @@ entropic_module(scene core shapes materials lights cameras samplers filters film
 entropic_module(integrators core scene criteria)
 entropic_module(radiosity core scene integrators image cameras criteria)
 entropic_module(builder core parser mgf scene integrators radiosity textures criteria)
-entropic_module(cmd core builder image CLI11::CLI11)
+entropic_module(regress core parser builder image tomlplusplus::tomlplusplus
+                nlohmann_json::nlohmann_json)
+entropic_module(cmd core builder image regress CLI11::CLI11)
 
 add_executable(entropic src/cmd/main.cpp)
 entropic_link(entropic cmd)

@@ -8,6 +8,8 @@ packages=(
   build-essential cmake ninja-build ccache pkg-config
   libembree-dev libopenimageio-dev libopenexr-dev libosd-dev libtbb-dev
   libcli11-dev libfmt-dev libgtest-dev libboost-math-dev libboost-random-dev
+  libtomlplusplus-dev nlohmann-json3-dev
+  chromium  # the regression report's browser test (test/regress_report_test.cpp)
 )
 if [ "${1:-}" = "--fuzz" ]; then packages+=(clang); fi
 

@@ -15,6 +15,7 @@ namespace entropic {
 struct ParamOverride {
   std::string declaration;  // "float threshold"
   std::vector<std::string> values;
+  bool operator==(const ParamOverride&) const = default;
 };
 
 struct SceneOverrides {
@@ -50,6 +51,8 @@ struct SceneOverrides {
   std::optional<std::string> solver, oracle;
   std::optional<int> lines, rays, targetelements;
   std::optional<float> epsilon;
+
+  bool operator==(const SceneOverrides&) const = default;
 };
 
 // Throws SceneError if an override is out of range or does not apply to the scene's sampler.

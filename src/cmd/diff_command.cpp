@@ -7,7 +7,7 @@
 #include <memory>
 #include <string>
 
-#include "image/colormap.h"
+#include "image/error_heatmap.h"
 #include "image/image.h"
 #include "image/metrics.h"
 
@@ -37,10 +37,9 @@ int run_diff(const DiffOptions& o) {
   HeatmapRange range;
   if (!o.heatmap_file.empty()) {
     const auto kind = o.linear_heatmap ? ErrorMapKind::LinearRelative : ErrorMapKind::Display8Bit;
-    const std::vector<float> errors = error_map(reference, test, kind);
-    const HeatmapScale scale = HeatmapScale::clamp_at_sigma(o.clamp_sigma);
-    range = heatmap_range(errors, scale);
-    write_image(o.heatmap_file, heatmap(errors, reference.width(), reference.height(), scale));
+    ErrorHeatmap map = error_heatmap(reference, test, kind, o.clamp_sigma);
+    range = map.range;
+    write_image(o.heatmap_file, map.picture);
   }
   const bool passed = !o.has_threshold || m.psnr_p >= o.threshold;
 

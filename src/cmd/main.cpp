@@ -7,6 +7,7 @@
 #include "cmd/convert_command.h"
 #include "cmd/diff_command.h"
 #include "cmd/list_plugins.h"
+#include "cmd/regress_command.h"
 #include "cmd/render_command.h"
 #include "core/error.h"
 
@@ -16,17 +17,18 @@ int main(int argc, char** argv) {
   app.require_subcommand(0, 1);
   bool list_plugins = false;
   app.add_flag("--list-plugins", list_plugins, "list every plugin and its parameters");
-  std::function<int()> run_render, run_diff, run_convert;
+  std::function<int()> run_render, run_diff, run_convert, run_regress;
   add_render_command(app, run_render);
   add_diff_command(app, run_diff);
   add_convert_command(app, run_convert);
+  add_regress_command(app, run_regress);
 
   // `entropic SCENE ...` means `entropic render SCENE ...`.
   std::vector<char*> args(argv, argv + argc);
   static char render_word[] = "render";
   if (argc > 1 && argv[1][0] != '-' && std::strcmp(argv[1], "render") != 0 &&
       std::strcmp(argv[1], "diff") != 0 &&
-      std::strcmp(argv[1], "convert") != 0)
+      std::strcmp(argv[1], "convert") != 0 && std::strcmp(argv[1], "regress") != 0)
     args.insert(args.begin() + 1, render_word);
 
   try {
@@ -47,6 +49,7 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("render")) return run_render();
     if (app.got_subcommand("diff")) return run_diff();
     if (app.got_subcommand("convert")) return run_convert();
+    if (app.got_subcommand("regress")) return run_regress();
     fmt::print(stderr, "{}", app.help());
     return 1;
   } catch (const SceneError& e) {

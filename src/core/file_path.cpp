@@ -39,4 +39,20 @@ std::string temporary_path(const std::string& path) {
       .string();
 }
 
+void write_text_file(const std::string& path, const std::string& text) {
+  const std::string temp = temporary_path(path);
+  std::error_code ec;
+  {
+    std::ofstream out(temp, std::ios::binary);
+    if (out && out.write(text.data(), std::streamsize(text.size())) && out.flush()) {
+      out.close();
+      std::filesystem::rename(temp, path, ec);
+      if (!ec) return;
+    }
+  }
+  const std::string reason = ec ? ec.message() : std::strerror(errno);
+  std::filesystem::remove(temp, ec);
+  throw std::runtime_error(fmt::format("cannot write '{}': {}", path, reason));
+}
+
 }  // namespace entropic

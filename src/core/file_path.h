@@ -25,4 +25,8 @@ std::string read_file(const std::string& path);
 // `path` is atomic, and with the extension last, for libraries that pick the format by it.
 std::string temporary_path(const std::string& path);
 
+// Writes `text` to `path` under temporary_path() and renames it, so that a failed write leaves
+// no partial file. Throws std::runtime_error ("cannot write '<path>': reason").
+void write_text_file(const std::string& path, const std::string& text);
+
 }  // namespace entropic

@@ -42,12 +42,24 @@ void ProgressReporter::print(long long done_work, bool final) {
   double elapsed = elapsed_seconds();
   if (final) {
     fmt::print(stderr, "\r{}: 100.0% ({})          \n", title_, format_duration(elapsed));
+    shown_width_ = 0;
   } else {
     double eta = frac > 0 ? elapsed * (1 - frac) / frac : 0;
-    fmt::print(stderr, "\r{}: {:5.1f}% ({} elapsed, ETA {})   ", title_, 100 * frac,
-               format_duration(elapsed), format_duration(eta));
+    const std::string line = fmt::format("{}: {:5.1f}% ({} elapsed, ETA {})   ", title_,
+                                         100 * frac, format_duration(elapsed),
+                                         format_duration(eta));
+    fmt::print(stderr, "\r{}", line);
+    shown_width_ = line.size();
   }
   std::fflush(stderr);
+}
+
+void ProgressReporter::clear_line() {
+  std::lock_guard lock(print_mutex_);
+  if (shown_width_ == 0) return;
+  fmt::print(stderr, "\r{:{}}\r", "", shown_width_);
+  std::fflush(stderr);
+  shown_width_ = 0;
 }
 
 void ProgressReporter::done() {

@@ -14,6 +14,9 @@ class ProgressReporter {
   ProgressReporter(long long total_work, std::string title, bool quiet);
   ~ProgressReporter();
   void update(long long work = 1);
+  // Blanks the progress line, if one is shown, so that other output can take its place; the
+  // next update() draws it again.
+  void clear_line();
   void done();
   double elapsed_seconds() const;
 
@@ -28,6 +31,7 @@ class ProgressReporter {
   std::chrono::steady_clock::time_point start_;
   std::atomic<long long> last_print_ms_{0};
   std::mutex print_mutex_;
+  size_t shown_width_ = 0;  // characters of the progress line now on screen
 };
 
 }  // namespace entropic
