@@ -26,7 +26,13 @@ std::string format_check(const BoundCheck& c) {
   // Relative errors and biases are small numbers: significant digits, not decimals.
   if (c.key == "mse_relative_max" || c.key == "mean_bias_max")
     return fmt::format("{} {:.4g} {} {:.4g}", c.metric, c.value, relation, c.limit);
-  return fmt::format("{} {:.2f} {} {:.2f}", c.metric, c.value, relation, c.limit);
+  // Two decimals, more when they would show a value just off its bound as equal to it.
+  int decimals = 2;
+  while (decimals < 6 && c.value != c.limit &&
+         fmt::format("{:.{}f}", c.value, decimals) == fmt::format("{:.{}f}", c.limit, decimals))
+    ++decimals;
+  return fmt::format("{} {:.{}f} {} {:.{}f}", c.metric, c.value, decimals, relation, c.limit,
+                     decimals);
 }
 
 }  // namespace entropic

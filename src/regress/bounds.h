@@ -22,7 +22,8 @@ struct BoundCheck {
 // when it lies on the bound or on its good side; NaN never passes.
 std::vector<BoundCheck> check_bounds(const Bounds& bounds, const ImageMetrics& metrics);
 
-// "PSNRp 35.21 >= 33.50" or "RMSEp 6.10 > 5.00" (the relation that holds).
+// "PSNRp 35.21 >= 33.50" or "RMSEp 6.10 > 5.00" (the relation that holds), with more
+// decimals when two would not tell the value from the bound.
 std::string format_check(const BoundCheck& check);
 
 }  // namespace entropic

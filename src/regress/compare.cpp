@@ -104,7 +104,7 @@ std::string format_comparison(const Comparison& c, const std::string& a_name,
                               const std::string& b_name) {
   size_t width = 0;
   for (const CaseChange& ch : c.changes) width = std::max(width, ch.name.size());
-  std::string out = fmt::format("compare: {} (A) -> {} (B), {} cases in both\n", a_name, b_name,
+  std::string out = fmt::format("compare: {} (A) -> {} (B), {} cases compared\n", a_name, b_name,
                                 c.changes.size());
   const std::pair<Verdict, const char*> groups[] = {{Verdict::Worse, "worse"},
                                                     {Verdict::Better, "better"},
@@ -117,12 +117,12 @@ std::string format_comparison(const Comparison& c, const std::string& a_name,
       if (ch.verdict != verdict) continue;
       ++n;
       const double delta = ch.psnr_b == ch.psnr_a ? 0 : ch.psnr_b - ch.psnr_a;
-      std::string noise = ch.noise ? fmt::format(", {:.1f}x the noise {:.3f} dB ({} and {} seeds)",
+      std::string noise = ch.noise ? fmt::format(", {:.1f}x the noise {:.3f} dB over {} and {} seeds",
                                                  *ch.noise > 0 ? std::abs(delta) / *ch.noise : 0,
                                                  *ch.noise, ch.seeds_a, ch.seeds_b)
                                    : ", one seed: no noise estimate";
       std::string status = ch.status_a == ch.status_b ? ch.status_b : ch.status_a + " -> " + ch.status_b;
-      lines += fmt::format("  {:<{}}  PSNRp {:.2f} -> {:.2f} dB ({:+.2f}{})  {}\n", ch.name, width,
+      lines += fmt::format("  {:<{}}  PSNRp {:.2f} -> {:.2f} dB ({:+.2f} dB{})  {}\n", ch.name, width,
                            ch.psnr_a, ch.psnr_b, delta, noise, status);
     }
     out += fmt::format("{} ({}):\n{}", title, n, lines);
