@@ -152,6 +152,18 @@ if(e2e_tests)
   gtest_discover_tests(test_e2e DISCOVERY_TIMEOUT 60 PROPERTIES LABELS e2e)
 endif()
 
+# The regression suites (test/regression/, README "Regression suites"): the fast subset in every
+# `make test`; the whole suite has the extra label regression-full, which `make test` leaves out
+# (`make regress` or `ctest -L regression` run it).
+add_test(NAME regression.fast
+         COMMAND entropic regress ${CMAKE_SOURCE_DIR}/test/regression/fast.toml --quiet
+                 --report ${CMAKE_BINARY_DIR}/regression-fast-report)
+set_tests_properties(regression.fast PROPERTIES LABELS regression)
+add_test(NAME regression.suite
+         COMMAND entropic regress ${CMAKE_SOURCE_DIR}/test/regression/suite.toml --quiet
+                 --report ${CMAKE_BINARY_DIR}/regression-report)
+set_tests_properties(regression.suite PROPERTIES LABELS "regression;regression-full" TIMEOUT 1800)
+
 # --- Fuzz targets -------------------------------------------------------------------------
 if(ENTROPIC_FUZZ)
   # target:module, each linked with only the module it exercises

@@ -6,13 +6,18 @@ CMAKE_FLAGS ?=
 # each other's objects.
 export CCACHE_BASEDIR ?= $(CURDIR)
 
-.PHONY: render test deps configure build fuzz
+.PHONY: render test regress deps configure build fuzz
 
 render: build
 	$(BUILD_DIR)/entropic render scenes/cornell-box/scene.pbrt --outfile cornell-box.exr --outfile cornell-box.png
 
+# Everything but the whole regression suite (its fast subset is in).
 test: build
-	cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS)
+	cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS) -LE regression-full
+
+# The whole regression suite over scenes/, with its report in regress-report/index.html.
+regress: build
+	$(BUILD_DIR)/entropic regress test/regression/suite.toml --report regress-report
 
 deps:
 	bash scripts/install-deps.sh

@@ -119,6 +119,7 @@ class SuiteReader {
     } else if (key == "reference_render") {
       const toml::table* table = value.as_table();
       if (!table) fail(value, "'reference_render' must be a table of render settings");
+      c.renders_reference = true;
       for (auto&& [k, v] : *table)
         if (!read_override(c.reference_overrides, k.str(), v))
           fail(v, "unknown key '{}' in reference_render; valid keys: {}", k.str(),

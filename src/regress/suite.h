@@ -29,6 +29,9 @@ struct SuiteCase {
   // How --update-references renders the reference: the case's scene and resolution with these
   // settings (the case's sampler, integrator and the rest are not inherited).
   SceneOverrides reference_overrides;
+  // Whether the suite gives reference_render at all: without it the reference is made
+  // elsewhere (by hand, or by another suite over the same references) and left alone.
+  bool renders_reference = false;
   int line = 0;  // the case's [[case]] line in the suite file, for messages
 };
 

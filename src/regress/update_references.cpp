@@ -38,6 +38,18 @@ std::string change_against_old(const std::string& path, const Image& fresh) {
   }
 }
 
+// Renders and writes one reference; its line.
+std::string render_reference(const std::string& path, const Reference& r, SceneCache& scenes) {
+  RenderedImage rendered = render_in_memory(scenes.get(r.first->scene), r.first->reference_overrides);
+  const std::string change = change_against_old(path, rendered.image);
+  write_image(path, rendered.image);
+  const double area = double(rendered.image.width()) * rendered.image.height();
+  return fmt::format("reference {} ({}x{}, {:.4g} spp, {:.1f} s): {}; cases {}", path,
+                     rendered.image.width(), rendered.image.height(),
+                     double(rendered.stats.camera_samples) / area, rendered.stats.seconds, change,
+                     fmt::join(r.cases, ", "));
+}
+
 }  // namespace
 
 bool running_in_ci() {
@@ -80,14 +92,10 @@ int update_references(const Suite& suite, const std::string& only, bool quiet, s
     const Reference& r = references[order[i]];
     std::string line;
     try {
-      RenderedImage rendered = render_in_memory(scenes.get(r.first->scene), r.first->reference_overrides);
-      const std::string change = change_against_old(order[i], rendered.image);
-      write_image(order[i], rendered.image);
-      const double area = double(rendered.image.width()) * rendered.image.height();
-      line = fmt::format("reference {} ({}x{}, {:.4g} spp, {:.1f} s): {}; cases {}", order[i],
-                         rendered.image.width(), rendered.image.height(),
-                         double(rendered.stats.camera_samples) / area, rendered.stats.seconds,
-                         change, fmt::join(r.cases, ", "));
+      line = r.first->renders_reference ? render_reference(order[i], r, scenes)
+                                        : fmt::format("reference {}: left as it is: case '{}' "
+                                                      "has no reference_render",
+                                                      order[i], r.first->name);
     } catch (const std::exception& e) {
       ++failures;
       line = fmt::format("reference {}: not rendered: {}", order[i], e.what());
