@@ -15,8 +15,9 @@ std::string format_duration(double s) {
 }
 }  // namespace
 
-ProgressReporter::ProgressReporter(long long total_work, std::string title, bool quiet)
-    : total_(std::max(1LL, total_work)), title_(std::move(title)), quiet_(quiet),
+ProgressReporter::ProgressReporter(long long total_work, std::string title, bool quiet,
+                                   ProgressShare share)
+    : total_(std::max(1LL, total_work)), title_(std::move(title)), quiet_(quiet), share_(share),
       start_(std::chrono::steady_clock::now()) {}
 
 ProgressReporter::~ProgressReporter() { done(); }
@@ -27,6 +28,7 @@ double ProgressReporter::elapsed_seconds() const {
 
 void ProgressReporter::update(long long work) {
   long long now_done = done_.fetch_add(work) + work;
+  if (share_.parent) forward(now_done);
   if (quiet_) return;
   long long ms = (long long)(elapsed_seconds() * 1000);
   long long last = last_print_ms_.load();
@@ -62,8 +64,18 @@ void ProgressReporter::clear_line() {
   shown_width_ = 0;
 }
 
+void ProgressReporter::forward(long long done_work) {
+  const long long target =
+      std::min(share_.share, (long long)(double(share_.share) * double(done_work) / double(total_)));
+  long long previous = forwarded_.load();
+  while (target > previous && !forwarded_.compare_exchange_weak(previous, target)) {
+  }
+  if (target > previous) share_.parent->update(target - previous);
+}
+
 void ProgressReporter::done() {
   if (finished_.exchange(true)) return;
+  if (share_.parent) forward(total_);
   // Only close the line if something was printed.
   if (!quiet_ && last_print_ms_.load() > 0) print(total_, true);
 }

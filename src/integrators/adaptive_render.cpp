@@ -93,7 +93,7 @@ class AdaptiveRenderer {
                     (display_ ? kLuminanceStats : kNoQuantities)),
         reads_first_hit_(quantities_ & (kGeometryStats | kDepthRange)),
         workers_([&] { return Worker{s.base->clone(), ScratchBuffer(), {}, 0, 0, 0, 0, {}}; }),
-        progress_(budget(), "render", options.quiet) {}
+        progress_(budget(), "render", options.quiet, options.progress) {}
 
   RenderStats run();
 

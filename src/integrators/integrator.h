@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "core/progress.h"
 #include "core/registry.h"
 
 namespace entropic {
@@ -15,6 +16,7 @@ struct Scene;
 struct RenderOptions {
   bool quiet = false;  // no progress output
   std::string export_mesh = {};  // radiosity: write the leaf elements to this PLY file
+  ProgressShare progress = {};  // the pixels' progress also moves a larger job's
 };
 
 // What a render did, for the summary line and --stats.

@@ -38,7 +38,7 @@ RenderStats RayIntegrator::render(Scene& scene, const RenderOptions& options) {
 
   tbb::enumerable_thread_specific<ThreadState> states(
       [&] { return ThreadState{scene.sampler->clone(), ScratchBuffer(), {}, 0}; });
-  ProgressReporter progress(bounds.area(), "render", options.quiet);
+  ProgressReporter progress(bounds.area(), "render", options.quiet, options.progress);
 
   auto render_tile = [&](int tile) {
     ThreadState& st = states.local();

@@ -48,7 +48,8 @@ std::vector<const SuiteCase*> select_cases(const Suite& suite, const std::string
   return selected;
 }
 
-CaseResult run_case(const SuiteCase& c, SceneCache& scenes, bool keep_images) {
+CaseResult run_case(const SuiteCase& c, SceneCache& scenes, bool keep_images,
+                    ProgressShare progress) {
   const auto t0 = std::chrono::steady_clock::now();
   CaseResult r;
   r.name = c.name;
@@ -62,11 +63,13 @@ CaseResult run_case(const SuiteCase& c, SceneCache& scenes, bool keep_images) {
           c.reference));
     Image reference = read_image(c.reference);
     const SceneDescription& scene = scenes.get(c.scene);
-    for (const std::optional<int>& seed : case_seeds(c)) {
+    const std::vector<std::optional<int>> seeds = case_seeds(c);
+    for (const std::optional<int>& seed : seeds) {
       SceneOverrides o = c.overrides;
       o.seed = seed;
       o.maps = keep_images;  // the sampling-density map, for adaptive cases
-      RenderedImage rendered = render_in_memory(scene, o);
+      RenderedImage rendered = render_in_memory(
+          scene, o, {progress.parent, progress.share / (long long)seeds.size()});
       const double area = double(rendered.image.width()) * rendered.image.height();
       r.runs.push_back({seed, compare_images(reference, rendered.image), rendered.stats.seconds,
                         area > 0 ? double(rendered.stats.camera_samples) / area : 0});
@@ -115,12 +118,15 @@ SuiteResult run_suite(const Suite& suite, const RunSuiteOptions& options, std::F
   SuiteResult result;
   result.suite = suite.path;
   ProgressReporter progress(total, "regress", options.quiet);
+  long long before = 0;  // the work of the cases before this one
   for (size_t i = 0; i < cases.size(); ++i) {
-    result.cases.push_back(run_case(*cases[i], scenes, options.keep_images));
+    result.cases.push_back(run_case(*cases[i], scenes, options.keep_images, {&progress, work[i]}));
     progress.clear_line();
     fmt::print(out, "{}\n", format_case_line(result.cases.back(), name_width));
     std::fflush(out);
-    progress.update(work[i]);
+    // What the renders did not move: a case that failed early, rounding.
+    before += work[i];
+    if (progress.work_done() < before) progress.update(before - progress.work_done());
   }
   progress.done();
   result.seconds = seconds_since(t0);

@@ -22,7 +22,9 @@ std::vector<const SuiteCase*> select_cases(const Suite& suite, const std::string
 
 // Renders and judges one case. A case whose reference is missing or unreadable, whose scene
 // does not parse or whose settings the scene rejects ends as ERROR with the message.
-CaseResult run_case(const SuiteCase& c, SceneCache& scenes, bool keep_images);
+// Its renders move `progress` by its share in all.
+CaseResult run_case(const SuiteCase& c, SceneCache& scenes, bool keep_images,
+                    ProgressShare progress = {});
 
 // Runs the selected cases in order, printing each case's line to `out` as it ends and the
 // progress, weighted by each case's pixel-samples, with an ETA to stderr.

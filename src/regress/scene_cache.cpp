@@ -24,12 +24,14 @@ const SceneDescription& SceneCache::get(const std::string& path) {
   return std::get<SceneDescription>(it->second);
 }
 
-RenderedImage render_in_memory(const SceneDescription& description, const SceneOverrides& overrides) {
+RenderedImage render_in_memory(const SceneDescription& description, const SceneOverrides& overrides,
+                               ProgressShare progress) {
   SceneDescription d = description;
   apply_overrides(d, overrides);
   BuiltScene built = build_scene(d);
   RenderOptions options;
   options.quiet = true;  // the suite shows its own progress
+  options.progress = progress;
   RenderedImage result;
   result.stats = built.integrator->render(built.scene, options);
   result.image = built.scene.film->image();

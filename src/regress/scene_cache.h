@@ -28,9 +28,10 @@ struct RenderedImage {
   bool adaptive = false;  // the sampler was adaptive
 };
 
-// Applies `overrides` to a copy of `description`, builds and renders it quietly. Throws
-// SceneError for settings the scene rejects.
-RenderedImage render_in_memory(const SceneDescription& description, const SceneOverrides& overrides);
+// Applies `overrides` to a copy of `description`, builds and renders it without a progress line
+// of its own (its pixels move `progress`). Throws SceneError for settings the scene rejects.
+RenderedImage render_in_memory(const SceneDescription& description, const SceneOverrides& overrides,
+                               ProgressShare progress = {});
 
 // The pixel-samples a render of `scene` with `overrides` asks for (width x height x spp; 1 spp
 // for an adaptive sampler refining to a threshold), for weighting progress; 1 for a scene or

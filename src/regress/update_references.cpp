@@ -39,8 +39,10 @@ std::string change_against_old(const std::string& path, const Image& fresh) {
 }
 
 // Renders and writes one reference; its line.
-std::string render_reference(const std::string& path, const Reference& r, SceneCache& scenes) {
-  RenderedImage rendered = render_in_memory(scenes.get(r.first->scene), r.first->reference_overrides);
+std::string render_reference(const std::string& path, const Reference& r, SceneCache& scenes,
+                             ProgressShare progress) {
+  RenderedImage rendered =
+      render_in_memory(scenes.get(r.first->scene), r.first->reference_overrides, progress);
   const std::string change = change_against_old(path, rendered.image);
   write_image(path, rendered.image);
   const double area = double(rendered.image.width()) * rendered.image.height();
@@ -88,11 +90,12 @@ int update_references(const Suite& suite, const std::string& only, bool quiet, s
   }
   ProgressReporter progress(total, "references", quiet);
   int failures = 0;
+  long long before = 0;  // the work of the references before this one
   for (size_t i = 0; i < order.size(); ++i) {
     const Reference& r = references[order[i]];
     std::string line;
     try {
-      line = r.first->renders_reference ? render_reference(order[i], r, scenes)
+      line = r.first->renders_reference ? render_reference(order[i], r, scenes, {&progress, work[i]})
                                         : fmt::format("reference {}: left as it is: case '{}' "
                                                       "has no reference_render",
                                                       order[i], r.first->name);
@@ -103,7 +106,8 @@ int update_references(const Suite& suite, const std::string& only, bool quiet, s
     progress.clear_line();
     fmt::print(out, "{}\n", line);
     std::fflush(out);
-    progress.update(work[i]);
+    before += work[i];
+    if (progress.work_done() < before) progress.update(before - progress.work_done());
   }
   progress.done();
   return failures;
