@@ -27,7 +27,7 @@ td.bad { background: #fde2e4; } td.good { background: #e3f4e6; }
 .case { border-top: 2px solid #ddd; padding-top: 4px; }
 .images { display: flex; flex-wrap: wrap; gap: 16px; }
 figure { margin: 0; }
-figure img { height: 256px; image-rendering: pixelated; border: 1px solid #999; }
+figure img { height: 220px; image-rendering: pixelated; border: 1px solid #999; }
 figcaption { font-size: 12px; color: #555; max-width: 320px; }
 pre { background: #fff; border: 1px solid #ccc; padding: 8px; white-space: pre-wrap; }
 )";
@@ -46,7 +46,10 @@ std::string metric_cell(const CaseResult& c, const std::string& key, const std::
   for (const BoundCheck& b : c.checks)
     if (b.key == key)
       return fmt::format("<td class=\"{}\">{} <small>({} {})</small></td>", b.passed ? "good" : "bad",
-                         text, b.at_least ? "&ge;" : "&le;", fmt::format("{:.4g}", b.limit));
+                         text, b.at_least ? "&ge;" : "&le;",
+                         // the bias is shown in percent, its bound too
+                         key == "mean_bias_max" ? fmt::format("{:.4g}%", 100 * b.limit)
+                                                : fmt::format("{:.4g}", b.limit));
   return fmt::format("<td>{}</td>", text);
 }
 
