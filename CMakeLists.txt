@@ -34,6 +34,8 @@ find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(GTest REQUIRED)
 find_package(Boost REQUIRED)
+find_package(tomlplusplus 3 REQUIRED)   # regression suite files (Debian's shared library)
+find_package(nlohmann_json 3 REQUIRED)  # regression results, read back by --compare
 find_package(PkgConfig REQUIRED)
 find_package(ZLIB REQUIRED)
 # The OpenImageIO CMake config names a missing /usr/include/opencv4; pkg-config does not.
@@ -117,7 +119,9 @@ entropic_module(scene core shapes materials lights cameras samplers filters film
 entropic_module(integrators core scene criteria)
 entropic_module(radiosity core scene integrators image cameras criteria)
 entropic_module(builder core parser mgf scene integrators radiosity textures criteria)
-entropic_module(cmd core builder image CLI11::CLI11)
+entropic_module(regress core parser builder image tomlplusplus::tomlplusplus
+                nlohmann_json::nlohmann_json)
+entropic_module(cmd core builder image regress CLI11::CLI11)
 
 add_executable(entropic src/cmd/main.cpp)
 entropic_link(entropic cmd)
@@ -148,6 +152,18 @@ if(e2e_tests)
   add_dependencies(test_e2e entropic)
   gtest_discover_tests(test_e2e DISCOVERY_TIMEOUT 60 PROPERTIES LABELS e2e)
 endif()
+
+# The regression suites (test/regression/, README "Regression suites"): the fast subset in every
+# `make test`; the whole suite has the extra label regression-full, which `make test` leaves out
+# (`make regress` or `ctest -L regression` run it).
+add_test(NAME regression.fast
+         COMMAND entropic regress ${CMAKE_SOURCE_DIR}/test/regression/fast.toml --quiet
+                 --report ${CMAKE_BINARY_DIR}/regression-fast-report)
+set_tests_properties(regression.fast PROPERTIES LABELS regression)
+add_test(NAME regression.suite
+         COMMAND entropic regress ${CMAKE_SOURCE_DIR}/test/regression/suite.toml --quiet
+                 --report ${CMAKE_BINARY_DIR}/regression-report)
+set_tests_properties(regression.suite PROPERTIES LABELS "regression;regression-full" TIMEOUT 1800)
 
 # --- Fuzz targets -------------------------------------------------------------------------
 if(ENTROPIC_FUZZ)
