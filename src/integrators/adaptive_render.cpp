@@ -12,6 +12,7 @@
 #include "criteria/contrast.h"
 #include "criteria/entropy.h"
 #include "integrators/display_priority.h"
+#include "integrators/sample_budget.h"
 #include "scene/scene.h"
 
 namespace entropic {
@@ -20,6 +21,8 @@ namespace {
 
 // At most this share of the image's pixels gets samples in one round of a budget.
 constexpr int kRoundFraction = 32;
+// The display preset refines the image in tiles of this many pixels squared.
+constexpr int kTileSize = 16;
 // One criterion evaluation in this many is timed, for RenderStats::criterion_seconds.
 constexpr unsigned kTimedEvaluation = 16;
 
@@ -132,7 +135,19 @@ class AdaptiveRenderer {
   void first_pass();
   template <typename F>
   void finish_summaries(F contrast);
-  void run_batch();
+  void run_batch();  // thesis and cycles presets: synchronous rounds over the whole image
+  // The display preset: tiles of kTileSize^2 pixels refined on their own, in parallel.
+  struct Tile {
+    int x0, y0, x1, y1;  // pixel indices in the image, x1 and y1 excluded
+  };
+  std::vector<Tile> tiles() const;
+  // Each tile's share of what is left of the budget after the first pass.
+  std::vector<int> tile_shares(const std::vector<Tile>& tiles,
+                               const std::vector<float>& values) const;
+  // Gives `share` samples (or, with a threshold, as many as the criterion asks for) to the
+  // tile's pixels, the next batch always to the one of highest priority.
+  void refine_tile(Worker& w, const Tile& t, long long share, std::vector<float>& values);
+  void run_display();
   void run_supersample();
   void run_tree();         // threshold: each pixel's tree on its own
   void run_tree_budget();  // targetspp: the image's leaves in one priority order
@@ -242,15 +257,13 @@ void AdaptiveRenderer::run_batch() {
   const long long total = budget();
   const bool budgeted = s_.target_spp > 0;
   // Every pixel's ranking value, kept up to date after each round for the pixels it sampled
-  // and, under the display preset, their neighbours (a scan of all pixel states per round
+  // and, under the cycles preset, their neighbours (a scan of all pixel states per round
   // would be serial work that grows with the image).
   std::vector<float> values(static_cast<size_t>(pixel_count_));
   auto update = [&](int i) {
     const PixelState& st = states_[size_t(i)];
     float& v = values[size_t(i)];
-    if (display_) {
-      v = priority_->priority(i, st.spp);
-    } else if (dilate_) {
+    if (dilate_) {
       v = 0;
       for_neighbourhood(width_, height_, i,
                         [&](int j) { v = std::max(v, states_[size_t(j)].value); });
@@ -304,7 +317,7 @@ void AdaptiveRenderer::run_batch() {
       auto touch = [&](int j) {
         if (!is_touched[size_t(j)]) is_touched[size_t(j)] = 1, touched.push_back(j);
       };
-      if (display_ || dilate_) for_neighbourhood(width_, height_, i, touch);
+      if (dilate_) for_neighbourhood(width_, height_, i, touch);
       else touch(i);
     }
     for (int j : touched) update(j), is_touched[size_t(j)] = 0;
@@ -315,44 +328,107 @@ void AdaptiveRenderer::run_batch() {
   finish_summaries([&](int i) { return values[size_t(i)]; });
 }
 
-// Shares `extra` samples in proportion to the weights, at most `cap` per pixel (the excess of
-// capped pixels goes to the others), rounded by largest remainder so that they sum to `extra`.
-std::vector<int> proportional_shares(const std::vector<float>& weights, long long extra, int cap) {
-  const size_t n = weights.size();
-  std::vector<double> share(n, 0);
-  std::vector<bool> capped(n, false);
-  long long left = extra;
-  for (;;) {
-    double sum = 0;
-    size_t open = 0;
-    for (size_t i = 0; i < n; ++i)
-      if (!capped[i]) sum += weights[i], ++open;
-    if (open == 0) break;
-    bool any_capped = false;
-    for (size_t i = 0; i < n; ++i) {
-      if (capped[i]) continue;
-      share[i] = double(left) * (sum > 0 ? weights[i] / sum : 1.0 / double(open));
-      if (share[i] > cap) {
-        share[i] = cap, capped[i] = true, any_capped = true;
-        left -= cap;
+std::vector<AdaptiveRenderer::Tile> AdaptiveRenderer::tiles() const {
+  std::vector<Tile> tiles;
+  for (int y = 0; y < height_; y += kTileSize)
+    for (int x = 0; x < width_; x += kTileSize)
+      tiles.push_back({x, y, std::min(x + kTileSize, width_), std::min(y + kTileSize, height_)});
+  return tiles;
+}
+
+std::vector<int> AdaptiveRenderer::tile_shares(const std::vector<Tile>& tiles,
+                                               const std::vector<float>& values) const {
+  // A pixel's pooled spread is its priority times its count; serving the highest spread / n
+  // first ends near n = clamp(spread / lambda, initial, maxspp), and a tile's share is what
+  // its pixels get there (from the first pass's spreads: a tile's sum of 256 pooled spreads
+  // varies much less than one pixel's).
+  std::vector<float> spread(static_cast<size_t>(pixel_count_));
+  for (int i = 0; i < pixel_count_; ++i)
+    spread[size_t(i)] = values[size_t(i)] * float(states_[size_t(i)].spp);
+  const std::vector<double> counts =
+      equal_priority_counts(spread, s_.initial_samples, s_.max_spp, budget());
+  std::vector<double> weights;
+  std::vector<int> caps;
+  long long spent = 0;
+  for (const Tile& t : tiles) {
+    double weight = 0;
+    int cap = 0;
+    for (int y = t.y0; y < t.y1; ++y)
+      for (int x = t.x0; x < t.x1; ++x) {
+        const int i = y * width_ + x, n = states_[size_t(i)].spp;
+        weight += counts[size_t(i)] - n;
+        cap += s_.max_spp - n;
+        spent += n;
       }
-    }
-    if (!any_capped) break;
+    weights.push_back(weight);
+    caps.push_back(cap);
   }
-  std::vector<int> counts(n);
-  std::vector<int> order(n);
-  std::vector<float> remainder(n);
-  long long given = 0;
-  for (size_t i = 0; i < n; ++i) {
-    counts[i] = int(std::floor(share[i]));
-    given += counts[i];
-    remainder[i] = float(share[i] - counts[i]);
-    order[i] = int(i);
+  return proportional_shares(weights, budget() - spent, caps);
+}
+
+void AdaptiveRenderer::refine_tile(Worker& w, const Tile& t, long long share,
+                                   std::vector<float>& values) {
+  const bool budgeted = s_.target_spp > 0;
+  // The tile's ranking values, row by row, -1 for a pixel that may not get more samples
+  // (at maxspp, or below the threshold): a scan of them finds the next pixel to refine.
+  const int tw = t.x1 - t.x0;
+  std::vector<float> rank(size_t(tw * (t.y1 - t.y0)));
+  auto update = [&](int x, int y) {
+    const int i = y * width_ + x;
+    const PixelState& st = states_[size_t(i)];
+    float& v = values[size_t(i)];
+    v = priority_->priority(i, st.spp);
+    const bool open = st.spp < s_.max_spp && (budgeted || v >= s_.epsilon);
+    rank[size_t((y - t.y0) * tw + x - t.x0)] = open ? v : -1;
+  };
+  for (int y = t.y0; y < t.y1; ++y)
+    for (int x = t.x0; x < t.x1; ++x) update(x, y);
+  while (!budgeted || share > 0) {
+    // The highest priority, the first in raster order among equals.
+    const auto best = std::max_element(rank.begin(), rank.end());
+    if (*best < 0) break;
+    const int k = int(best - rank.begin());
+    const int x = t.x0 + k % tw, y = t.y0 + k / tw, i = y * width_ + x;
+    int n = std::min(s_.batch_samples, s_.max_spp - states_[size_t(i)].spp);
+    if (budgeted) n = int(std::min<long long>(n, share));
+    add_samples(w, i, n);
+    share -= n;
+    // Its new spread changes its own priority and its neighbours' in the tile.
+    for_neighbourhood_xy(width_, height_, x, y, [&](int nx, int ny) {
+      if (nx >= t.x0 && nx < t.x1 && ny >= t.y0 && ny < t.y1) update(nx, ny);
+    });
   }
-  std::sort(order.begin(), order.end(), HigherValue{remainder});
-  for (size_t k = 0; k < n && given < extra; ++k)
-    if (counts[size_t(order[k])] < cap) ++counts[size_t(order[k])], ++given;
-  return counts;
+}
+
+void AdaptiveRenderer::run_display() {
+  first_pass();
+  priority_->freeze();
+  std::vector<float> values(static_cast<size_t>(pixel_count_));  // the priorities
+  for (int i = 0; i < pixel_count_; ++i)
+    values[size_t(i)] = priority_->priority(i, states_[size_t(i)].spp);
+  const std::vector<Tile> all = tiles();
+  const bool budgeted = s_.target_spp > 0;
+  const std::vector<int> shares =
+      budgeted ? tile_shares(all, values) : std::vector<int>(all.size(), 0);
+  // The largest shares first, so that the last tiles to finish are short ones.
+  std::vector<int> order(all.size());
+  for (size_t k = 0; k < all.size(); ++k) order[k] = int(k);
+  std::stable_sort(order.begin(), order.end(),
+                   [&](int a, int b) { return shares[size_t(a)] > shares[size_t(b)]; });
+  tbb::parallel_for(
+      tbb::blocked_range<size_t>(0, order.size(), 1),
+      [&](const tbb::blocked_range<size_t>& r) {
+        Worker& w = workers_.local();
+        auto start = std::chrono::steady_clock::now();
+        for (size_t k = r.begin(); k != r.end(); ++k) {
+          const int t = order[k];
+          refine_tile(w, all[size_t(t)], shares[size_t(t)], values);
+        }
+        w.pixel_seconds +=
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      },
+      tbb::simple_partitioner());
+  finish_summaries([&](int i) { return values[size_t(i)]; });
 }
 
 void AdaptiveRenderer::run_supersample() {
@@ -360,8 +436,9 @@ void AdaptiveRenderer::run_supersample() {
   std::vector<float> contrast(static_cast<size_t>(pixel_count_));
   for (int i = 0; i < pixel_count_; ++i) contrast[size_t(i)] = states_[size_t(i)].value;
   const long long extra = budget() - (long long)pixel_count_ * s_.initial_samples;
-  std::vector<int> counts =
-      proportional_shares(contrast, extra, s_.max_spp - s_.initial_samples);
+  std::vector<int> counts = proportional_shares(
+      std::vector<double>(contrast.begin(), contrast.end()), extra,
+      std::vector<int>(contrast.size(), s_.max_spp - s_.initial_samples));
   std::vector<int> round;
   for (int i = 0; i < pixel_count_; ++i)
     if (counts[size_t(i)] > 0) round.push_back(i);
@@ -567,10 +644,10 @@ RenderStats AdaptiveRenderer::run() {
   if (maps_) film_.add_channels({"spp", "contrast", "Qc", "Qg"});
   if (display_)
     priority_ = std::make_unique<DisplayPriority>(width_, height_, film_.settings().scale,
-                                                  s_.criterion->count_power());
+                                                  s_.criterion->count_power(), kTileSize);
   spp_.assign(size_t(pixel_count_), 0);
   switch (s_.scheme) {
-    case AdaptiveScheme::Batch: run_batch(); break;
+    case AdaptiveScheme::Batch: display_ ? run_display() : run_batch(); break;
     case AdaptiveScheme::Supersample: run_supersample(); break;
     case AdaptiveScheme::Tree: s_.target_spp > 0 ? run_tree_budget() : run_tree(); break;
   }

@@ -45,28 +45,33 @@ Parameter string_param(const std::string& n, const std::string& v) {
   return make_string_param(ParamType::String, n, {v}, loc());
 }
 
-Scene make_scene(const std::string& sampler, std::vector<Parameter> sampler_params) {
+Scene make_scene(const std::string& sampler, std::vector<Parameter> sampler_params,
+                 int res = kRes) {
   Scene scene;
   scene.filter = filter_registry().create("box", ParamDict({}, loc()), FilterContext{}, loc());
   scene.film = film_registry().create(
       "rgb",
-      ParamDict({int_param("xresolution", kRes), int_param("yresolution", kRes),
+      ParamDict({int_param("xresolution", res), int_param("yresolution", res),
                  bool_param("writemaps", true)},
                 loc()),
       FilmContext{scene.filter}, loc());
   scene.camera = camera_registry().create("orthographic", ParamDict({}, loc()),
-                                          CameraContext{Transform(), {kRes, kRes}}, loc());
+                                          CameraContext{Transform(), {res, res}}, loc());
   scene.sampler = sampler_registry().create(sampler, ParamDict(std::move(sampler_params), loc()),
-                                            SamplerContext{{kRes, kRes}}, loc());
+                                            SamplerContext{{res, res}}, loc());
   return scene;
 }
 
-RenderStats render(Scene& scene, int threads = 1, RGB bright = RGB(1, 0.8f, 0.6f)) {
-  EdgeIntegrator integrator(bright);
+RenderStats render_with(RayIntegrator& integrator, Scene& scene, int threads) {
   tbb::task_arena arena(threads);
   RenderStats stats;
   arena.execute([&] { stats = integrator.render(scene, RenderOptions{true}); });
   return stats;
+}
+
+RenderStats render(Scene& scene, int threads = 1, RGB bright = RGB(1, 0.8f, 0.6f)) {
+  EdgeIntegrator integrator(bright);
+  return render_with(integrator, scene, threads);
 }
 
 // The spp channel must equal the film's own sample counts; returns their sum.
@@ -305,6 +310,48 @@ TEST(AdaptiveRender, TreeTargetSppSplitsTheHighestLeavesFirstAndIsDeterministic)
   EXPECT_EQ(s3.camera_samples, 2048u + 341 * 24);
   EXPECT_NEAR(s3.avg_spp, 40, 40 * 0.02);
   EXPECT_GT(more.film->pixel_samples({0, 0}), 8);
+}
+
+// Rare bright paths, the case where stopping on a pixel's own samples biases it (Kirk and
+// Arvo): grey 0.05, except with probability p = 0.02 + 0.05 (x + 1) (x the camera ray's screen
+// position in [-1, 1]) grey 0.8, decided by the sample's next dimension. The image's mean
+// luminance is 0.05 + 0.75 * 0.07 = 0.1025 (p's mean over the screen is its centre value).
+class RareLightIntegrator final : public RayIntegrator {
+ public:
+  RGB Li(const Scene&, const Ray& ray, Sampler& sampler, ScratchBuffer&, RayCounters& counters,
+         FirstHit*) const override {
+    ++counters.rays;
+    const float p = 0.02f + 0.05f * (ray.o.x + 1);
+    return sampler.get_1d() < p ? RGB(0.8f) : RGB(0.05f);
+  }
+
+ protected:
+  void prepare(const Scene&) override {}
+};
+
+// The signed relative bias of the image's mean luminance against the analytic 0.1025.
+double mean_luminance_bias(const std::string& sampler, std::vector<Parameter> params) {
+  constexpr int kBiasRes = 128;
+  Scene scene = make_scene(sampler, std::move(params), kBiasRes);
+  RareLightIntegrator integrator;
+  render_with(integrator, scene, 2);
+  double sum = 0;
+  for (int y = 0; y < kBiasRes; ++y)
+    for (int x = 0; x < kBiasRes; ++x) sum += scene.film->pixel_rgb({x, y}).luminance();
+  return sum / (kBiasRes * kBiasRes) / 0.1025 - 1;
+}
+
+// The default set-up keeps the mean luminance within 0.5% at 60 spp on average. The uniform
+// render shows how close the sample values come to the analytic mean (sobol), and the thesis
+// preset that the test sees a stopping bias where there is one.
+TEST(AdaptiveRender, DefaultSetUpBiasIsBelowHalfAPercent) {
+  const double uniform = mean_luminance_bias("sobol", {int_param("pixelsamples", 64)});
+  const double display = mean_luminance_bias("adaptive", {float_param("targetspp", 60)});
+  const double thesis = mean_luminance_bias(
+      "adaptive", {float_param("targetspp", 60), string_param("preset", "thesis")});
+  EXPECT_LT(std::abs(uniform), 0.001) << uniform;
+  EXPECT_LT(std::abs(display), 0.005) << display;
+  EXPECT_LT(thesis, -0.01) << thesis;
 }
 
 TEST(AdaptiveRender, CriterionTimeIsMeasuredForEveryScheme) {

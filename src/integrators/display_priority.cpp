@@ -27,9 +27,11 @@ float display_slope(float luminance, float exposure) {
   return exposure * srgb_encode_slope(displayed);
 }
 
-DisplayPriority::DisplayPriority(int width, int height, float exposure, float count_power)
+DisplayPriority::DisplayPriority(int width, int height, float exposure, float count_power,
+                                 int tile_size)
     : width_(width),
       height_(height),
+      tile_size_(tile_size),
       exposure_(exposure),
       count_power_(count_power),
       squared_spread_(size_t(width) * size_t(height), 0) {}
@@ -40,11 +42,19 @@ void DisplayPriority::record(int i, float criterion_value, int n, const ValueSta
   squared_spread_[size_t(i)] = float(spread * spread);
 }
 
+void DisplayPriority::freeze() { frozen_ = squared_spread_; }
+
 float DisplayPriority::priority(int i, int n) const {
+  // Neighbours outside pixel i's tile count with their frozen spreads (once frozen).
+  const int x = i % width_, y = i / width_;
+  const int tx = x - x % tile_size_, ty = y - y % tile_size_;
   double sum = 0, weight = 0;
-  for_neighbourhood(width_, height_, i, [&](int j) {
-    const double w = j == i ? kOwnWeight : 1.0;
-    sum += w * squared_spread_[size_t(j)];
+  for_neighbourhood_xy(width_, height_, x, y, [&](int nx, int ny) {
+    const size_t j = size_t(ny) * size_t(width_) + size_t(nx);
+    const double w = nx == x && ny == y ? kOwnWeight : 1.0;
+    const bool live = frozen_.empty() || (nx >= tx && nx < tx + tile_size_ && ny >= ty &&
+                                          ny < ty + tile_size_);
+    sum += w * (live ? squared_spread_ : frozen_)[j];
     weight += w;
   });
   return float(std::sqrt(sum / weight) / n);

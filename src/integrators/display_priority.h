@@ -18,23 +18,34 @@
 //     then depends little on its own samples, which bounds the bias of stopping on them (Kirk
 //     and Arvo: pixels stopped early are the ones whose samples happened to miss the rare
 //     bright paths), and 8 spread estimates are less noisy than one.
+//
+// After the first pass the image is refined tile by tile, each tile on its own thread with no
+// rounds in common (integrators/adaptive_render.cpp). A tile then cannot read the spreads of
+// another tile's pixels while they change, so once freeze() is called a neighbour in another
+// tile counts with the spread it had then (after the first pass): every tile's result depends
+// only on the first pass and its own samples, whatever the thread count and the order of tiles.
 #pragma once
 
+#include <algorithm>
 #include <vector>
 
 #include "criteria/value_stats.h"
 
 namespace entropic {
 
+// Calls f(nx, ny) for pixel (x, y) of a width x height image and each of its 8 neighbours
+// (nx, ny) inside it.
+template <typename F>
+void for_neighbourhood_xy(int width, int height, int x, int y, F f) {
+  for (int ny = std::max(y - 1, 0); ny <= std::min(y + 1, height - 1); ++ny)
+    for (int nx = std::max(x - 1, 0); nx <= std::min(x + 1, width - 1); ++nx) f(nx, ny);
+}
+
 // Calls f(j) for pixel i of a width x height image and each of its 8 neighbours j inside it.
 template <typename F>
 void for_neighbourhood(int width, int height, int i, F f) {
-  const int x = i % width, y = i / width;
-  for (int dy = -1; dy <= 1; ++dy)
-    for (int dx = -1; dx <= 1; ++dx) {
-      const int nx = x + dx, ny = y + dy;
-      if (nx >= 0 && nx < width && ny >= 0 && ny < height) f(ny * width + nx);
-    }
+  for_neighbourhood_xy(width, height, i % width, i / width,
+                       [&](int nx, int ny) { f(ny * width + nx); });
 }
 
 // The mean without the largest value (the plain mean for fewer than two values).
@@ -46,17 +57,24 @@ float display_slope(float luminance, float exposure);
 
 class DisplayPriority {
  public:
-  DisplayPriority(int width, int height, float exposure, float count_power);
+  // Tiles of tile_size x tile_size pixels from the image's corner.
+  DisplayPriority(int width, int height, float exposure, float count_power, int tile_size);
 
   // Records pixel i's criterion value with n samples and its luminance statistics. Different
   // threads may record different pixels at once.
   void record(int i, float criterion_value, int n, const ValueStats& luminance);
+  // From now on, neighbours in another tile count with the spreads recorded so far.
+  void freeze();
   // The priority of pixel i with n samples, from the spreads recorded for its neighbourhood.
   float priority(int i, int n) const;
+  // The pixel's squared spread as last recorded (the pooled quantity, before the 1/n).
+  float squared_spread(int i) const { return squared_spread_[size_t(i)]; }
+
  private:
-  int width_, height_;
+  int width_, height_, tile_size_;
   float exposure_, count_power_;
   std::vector<float> squared_spread_;  // per pixel
+  std::vector<float> frozen_;          // per pixel after freeze(), else empty
 };
 
 }  // namespace entropic

@@ -36,7 +36,7 @@ TEST(DisplayPriority, SlopeOfTheFilmsResponse) {
 TEST(DisplayPriority, PoolsTheNeighbourhoodWithTheOwnPixelAtOneEighth) {
   const ValueStats dark = stats_of({0.001, 0.001});
   const double s = 12.92;
-  DisplayPriority p(3, 3, 1, 0);  // count power 0: the spread is slope * value
+  DisplayPriority p(3, 3, 1, 0, 16);  // count power 0: the spread is slope * value
   for (int i = 0; i < 9; ++i) p.record(i, 1, 2, dark);
   p.record(0, 2, 2, dark);  // corner
   p.record(4, 8, 2, dark);  // centre
@@ -49,15 +49,31 @@ TEST(DisplayPriority, PoolsTheNeighbourhoodWithTheOwnPixelAtOneEighth) {
   EXPECT_LT(p.priority(4, 3), p.priority(4, 2));
 }
 
+// Tiles of 2 x 2 in a 3 x 1 image: pixels 0 and 1 share a tile, pixel 2 is alone. After
+// freeze(), pixel 1 sees pixel 2 as it was then, and pixel 0 as it is now.
+TEST(DisplayPriority, AfterFreezeAnotherTilesNeighbourCountsAsItWas) {
+  const ValueStats dark = stats_of({0.001, 0.001});
+  const double s = 12.92;
+  DisplayPriority p(3, 1, 1, 0, 2);
+  for (int i = 0; i < 3; ++i) p.record(i, 1, 2, dark);
+  p.freeze();
+  p.record(0, 2, 2, dark);
+  p.record(2, 3, 2, dark);
+  // Pixel 1: neighbour 0 now (4 s^2), neighbour 2 frozen (s^2), itself s^2 / 8, n = 1.
+  EXPECT_NEAR(p.priority(1, 1), std::sqrt((4 + 1 + 0.125) / 2.125) * s, 1e-4);
+  // Pixel 2 reads its own spread live (9 s^2 / 8) and pixel 1 (another tile) as frozen.
+  EXPECT_NEAR(p.priority(2, 1), std::sqrt((1 + 9 * 0.125) / 1.125) * s, 1e-4);
+}
+
 TEST(DisplayPriority, CountPowerTakesTheCriterionsOwnFallOut) {
   const ValueStats dark = stats_of({0.001, 0.001});
-  DisplayPriority p(1, 1, 1, 1);  // a lone pixel is its own neighbourhood
+  DisplayPriority p(1, 1, 1, 1, 16);  // a lone pixel is its own neighbourhood
   p.record(0, 0.5f, 4, dark);     // a (1/n)-weighted value of 0.5 at n = 4: spread 2 * slope
   EXPECT_NEAR(p.priority(0, 4), 12.92 * 2 / 4, 1e-5);
 }
 
 TEST(DisplayPriority, WhitePixelsHaveNoPriority) {
-  DisplayPriority p(1, 1, 1, 0);
+  DisplayPriority p(1, 1, 1, 0, 16);
   p.record(0, 1, 4, stats_of({2, 3, 2, 50}));  // robust mean 7/3, above white
   EXPECT_EQ(p.priority(0, 4), 0);
 }

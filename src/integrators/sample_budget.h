@@ -1,0 +1,24 @@
+// How a budget of samples is shared out before it is spent: in proportion to weights with
+// per-item caps (the supersample scheme's pixels, the display preset's tiles), and the
+// samples per pixel that serving the highest spread / n first converges to (the display
+// preset's tile budgets, integrators/adaptive_render.cpp).
+#pragma once
+
+#include <vector>
+
+namespace entropic {
+
+// Shares `extra` samples in proportion to the weights, at most caps[i] to item i (the excess
+// of capped items goes to the others), rounded by largest remainder so that they sum to
+// `extra` (or to the sum of the caps if that is less). Ties go to the lower index.
+std::vector<int> proportional_shares(const std::vector<double>& weights, long long extra,
+                                     const std::vector<int>& caps);
+
+// The counts n_i = clamp(spread_i / lambda, initial, max_spp) whose sum is `total`: where
+// giving the next samples to the highest spread_i / n_i ends (every pixel that got more than
+// its first samples at spread / n = lambda). If no lambda reaches the total (too few pixels
+// with a spread), the pixels with a spread get max_spp and the sum falls short.
+std::vector<double> equal_priority_counts(const std::vector<float>& spread, int initial,
+                                          int max_spp, long long total);
+
+}  // namespace entropic
