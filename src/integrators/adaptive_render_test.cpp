@@ -354,6 +354,29 @@ TEST(AdaptiveRender, DefaultSetUpBiasIsBelowHalfAPercent) {
   EXPECT_LT(thesis, -0.01) << thesis;
 }
 
+// The display preset refines tiles of 16 x 16 pixels on their own threads: a 40 x 40 image has
+// nine of them (the last row and column narrower), and its samples and image are the same
+// for one and two threads.
+TEST(AdaptiveRender, DisplayPresetTilesAreBitwiseTheSameForAnyThreadCount) {
+  constexpr int kTiledRes = 40;
+  RareLightIntegrator integrator;
+  std::vector<Scene> scenes;
+  for (int threads = 1; threads <= 2; ++threads) {
+    scenes.push_back(make_scene("adaptive", {float_param("targetspp", 24)}, kTiledRes));
+    render_with(integrator, scenes.back(), threads);
+  }
+  long long total = 0;
+  for (int y = 0; y < kTiledRes; ++y)
+    for (int x = 0; x < kTiledRes; ++x) {
+      total += scenes[0].film->pixel_samples({x, y});
+      for (size_t k = 1; k < scenes.size(); ++k) {
+        EXPECT_EQ(scenes[k].film->pixel_samples({x, y}), scenes[0].film->pixel_samples({x, y}));
+        EXPECT_EQ(scenes[k].film->pixel_rgb({x, y}).r, scenes[0].film->pixel_rgb({x, y}).r);
+      }
+    }
+  EXPECT_EQ(total, 24LL * kTiledRes * kTiledRes);  // the budget to the sample
+}
+
 TEST(AdaptiveRender, CriterionTimeIsMeasuredForEveryScheme) {
   for (const char* scheme : {"batch", "tree", "supersample"}) {
     Scene scene = make_scene("adaptive", {string_param("scheme", scheme),
