@@ -1,23 +1,34 @@
 #!/usr/bin/env bash
 # The adaptive sampler's cost per sample against uniform sobol at equal total samples, as
 # bench/criteria.sh's scenes are rendered there (60 spp on average): uniform sobol, the
-# display preset and the cycles preset, one thread, back to back and REPEAT times in turn, so
-# that whatever else runs on the machine weighs on all three alike. Prints one JSON object per
-# line: scene, set-up, the least CPU seconds (user + system) over the repetitions, and its
-# throughput against uniform's (uniform's least time over its own).
-# Usage: bench/adaptive_overhead.sh [path/to/entropic]   (default: build/entropic; REPEAT=3)
+# display preset and the cycles preset, THREADS threads (1), back to back and REPEAT times in
+# turn, so that whatever else runs on the machine weighs on all three alike. Prints one JSON
+# object per line: scene, set-up, threads, the least CPU seconds (user + system) and the least
+# wall seconds over the repetitions, and the throughputs against uniform's (uniform's least
+# time over its own). With one thread the CPU time is the loop's cost per sample; with more,
+# the wall time also shows threads that wait for each other.
+# Usage: bench/adaptive_overhead.sh [path/to/entropic]   (default: build/entropic; REPEAT=3,
+#        THREADS=1)
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 bin="${1:-$root/build/entropic}"
 repeat="${REPEAT:-3}"
+threads="${THREADS:-1}"
 tmp="$(mktemp -d)"
 trap 'rm -rf "$tmp"' EXIT
 
-# cpu_seconds FLAGS...: the CPU time of one render.
-cpu_seconds() {
-  /usr/bin/time -f "%U %S" -o "$tmp/time" "$bin" render "$@" --nthreads 1 --quiet \
+# seconds FLAGS...: the CPU and the wall time of one render.
+seconds() {
+  /usr/bin/time -f "%U %S %e" -o "$tmp/time" "$bin" render "$@" --nthreads "$threads" --quiet \
     --outfile "$tmp/out.exr" > /dev/null 2>&1
-  awk '{print $1 + $2}' "$tmp/time"
+  awk '{print $1 + $2, $3}' "$tmp/time"
+}
+
+# lower NAME VALUE: least[NAME] becomes VALUE if that is less.
+lower() {
+  if [ -z "${least[$1]:-}" ] || awk -v a="$2" -v b="${least[$1]}" 'BEGIN { exit !(a < b) }'; then
+    least[$1]=$2
+  fi
 }
 
 for scene in thesis-rt cornell-box office; do
@@ -34,15 +45,19 @@ for scene in thesis-rt cornell-box office; do
         display) flags=(--sampler adaptive) ;;
         cycles) flags=(--sampler adaptive --param "string preset" cycles) ;;
       esac
-      t=$(cpu_seconds "${args[@]}" --spp 60 "${flags[@]}")
-      if [ -z "${least[$setup]:-}" ] || awk -v a="$t" -v b="${least[$setup]}" 'BEGIN { exit !(a < b) }'; then
-        least[$setup]=$t
-      fi
+      read -r cpu wall <<< "$(seconds "${args[@]}" --spp 60 "${flags[@]}")"
+      lower "$setup-cpu" "$cpu"
+      lower "$setup-wall" "$wall"
     done
   done
   for setup in uniform display cycles; do
-    awk -v s="$scene" -v u="$setup" -v t="${least[$setup]}" -v base="${least[uniform]}" \
-      'BEGIN { printf "{\"scene\": \"%s\", \"setup\": \"%s\", \"cpu_seconds\": %.3f, \"throughput\": %.3f}\n", s, u, t, base / t }'
+    awk -v s="$scene" -v u="$setup" -v n="$threads" \
+      -v c="${least[$setup-cpu]}" -v cb="${least[uniform-cpu]}" \
+      -v w="${least[$setup-wall]}" -v wb="${least[uniform-wall]}" 'BEGIN {
+        printf "{\"scene\": \"%s\", \"setup\": \"%s\", \"threads\": %d, ", s, u, n
+        printf "\"cpu_seconds\": %.3f, \"wall_seconds\": %.3f, ", c, w
+        printf "\"cpu_throughput\": %.3f, \"wall_throughput\": %.3f}\n", cb / c, wb / w
+      }'
   done
   unset least
 done

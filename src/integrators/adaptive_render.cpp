@@ -23,6 +23,8 @@ namespace {
 constexpr int kRoundFraction = 32;
 // The display preset refines the image in tiles of this many pixels squared.
 constexpr int kTileSize = 16;
+// ... in this many phases of a budget (the tiles' shares are set again at each phase).
+constexpr int kDisplayPhases = 8;
 // One criterion evaluation in this many is timed, for RenderStats::criterion_seconds.
 constexpr unsigned kTimedEvaluation = 16;
 
@@ -141,9 +143,9 @@ class AdaptiveRenderer {
     int x0, y0, x1, y1;  // pixel indices in the image, x1 and y1 excluded
   };
   std::vector<Tile> tiles() const;
-  // Each tile's share of what is left of the budget after the first pass.
-  std::vector<int> tile_shares(const std::vector<Tile>& tiles,
-                               const std::vector<float>& values) const;
+  // Each tile's share of the samples that bring the image's total to `total`.
+  std::vector<int> tile_shares(const std::vector<Tile>& tiles, const std::vector<float>& values,
+                               long long total) const;
   // Gives `share` samples (or, with a threshold, as many as the criterion asks for) to the
   // tile's pixels, the next batch always to the one of highest priority.
   void refine_tile(Worker& w, const Tile& t, long long share, std::vector<float>& values);
@@ -337,16 +339,18 @@ std::vector<AdaptiveRenderer::Tile> AdaptiveRenderer::tiles() const {
 }
 
 std::vector<int> AdaptiveRenderer::tile_shares(const std::vector<Tile>& tiles,
-                                               const std::vector<float>& values) const {
+                                               const std::vector<float>& values,
+                                               long long total) const {
   // A pixel's pooled spread is its priority times its count; serving the highest spread / n
-  // first ends near n = clamp(spread / lambda, initial, maxspp), and a tile's share is what
-  // its pixels get there (from the first pass's spreads: a tile's sum of 256 pooled spreads
-  // varies much less than one pixel's).
+  // first ends near n = clamp(spread / lambda, n now, maxspp), and a tile's share is what its
+  // pixels get there (a tile's sum of 256 pooled spreads varies much less than one pixel's).
   std::vector<float> spread(static_cast<size_t>(pixel_count_));
-  for (int i = 0; i < pixel_count_; ++i)
-    spread[size_t(i)] = values[size_t(i)] * float(states_[size_t(i)].spp);
-  const std::vector<double> counts =
-      equal_priority_counts(spread, s_.initial_samples, s_.max_spp, budget());
+  std::vector<int> have(static_cast<size_t>(pixel_count_));
+  for (int i = 0; i < pixel_count_; ++i) {
+    have[size_t(i)] = states_[size_t(i)].spp;
+    spread[size_t(i)] = values[size_t(i)] * float(have[size_t(i)]);
+  }
+  const std::vector<double> counts = equal_priority_counts(spread, have, s_.max_spp, total);
   std::vector<double> weights;
   std::vector<int> caps;
   long long spent = 0;
@@ -355,15 +359,15 @@ std::vector<int> AdaptiveRenderer::tile_shares(const std::vector<Tile>& tiles,
     int cap = 0;
     for (int y = t.y0; y < t.y1; ++y)
       for (int x = t.x0; x < t.x1; ++x) {
-        const int i = y * width_ + x, n = states_[size_t(i)].spp;
-        weight += counts[size_t(i)] - n;
-        cap += s_.max_spp - n;
-        spent += n;
+        const int i = y * width_ + x;
+        weight += counts[size_t(i)] - have[size_t(i)];
+        cap += s_.max_spp - have[size_t(i)];
+        spent += have[size_t(i)];
       }
     weights.push_back(weight);
     caps.push_back(cap);
   }
-  return proportional_shares(weights, budget() - spent, caps);
+  return proportional_shares(weights, total - spent, caps);
 }
 
 void AdaptiveRenderer::refine_tile(Worker& w, const Tile& t, long long share,
@@ -402,32 +406,39 @@ void AdaptiveRenderer::refine_tile(Worker& w, const Tile& t, long long share,
 
 void AdaptiveRenderer::run_display() {
   first_pass();
-  priority_->freeze();
   std::vector<float> values(static_cast<size_t>(pixel_count_));  // the priorities
-  for (int i = 0; i < pixel_count_; ++i)
-    values[size_t(i)] = priority_->priority(i, states_[size_t(i)].spp);
   const std::vector<Tile> all = tiles();
   const bool budgeted = s_.target_spp > 0;
-  const std::vector<int> shares =
-      budgeted ? tile_shares(all, values) : std::vector<int>(all.size(), 0);
-  // The largest shares first, so that the last tiles to finish are short ones.
-  std::vector<int> order(all.size());
-  for (size_t k = 0; k < all.size(); ++k) order[k] = int(k);
-  std::stable_sort(order.begin(), order.end(),
-                   [&](int a, int b) { return shares[size_t(a)] > shares[size_t(b)]; });
-  tbb::parallel_for(
-      tbb::blocked_range<size_t>(0, order.size(), 1),
-      [&](const tbb::blocked_range<size_t>& r) {
-        Worker& w = workers_.local();
-        auto start = std::chrono::steady_clock::now();
-        for (size_t k = r.begin(); k != r.end(); ++k) {
-          const int t = order[k];
-          refine_tile(w, all[size_t(t)], shares[size_t(t)], values);
-        }
-        w.pixel_seconds +=
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      },
-      tbb::simple_partitioner());
+  const long long first = (long long)pixel_count_ * s_.initial_samples, total = budget();
+  // A budget is spent in phases, each tile's share of a phase from the spreads at its start:
+  // shares fixed from the first pass alone lost 2-3% RMSEa against the global order.
+  const int phases = budgeted ? kDisplayPhases : 1;
+  for (int phase = 1; phase <= phases; ++phase) {
+    priority_->freeze();
+    for (int i = 0; i < pixel_count_; ++i)
+      values[size_t(i)] = priority_->priority(i, states_[size_t(i)].spp);
+    const std::vector<int> shares =
+        budgeted ? tile_shares(all, values, first + (total - first) * phase / phases)
+                 : std::vector<int>(all.size(), 0);
+    // The largest shares first, so that the last tiles to finish are short ones.
+    std::vector<int> order(all.size());
+    for (size_t k = 0; k < all.size(); ++k) order[k] = int(k);
+    std::stable_sort(order.begin(), order.end(),
+                     [&](int a, int b) { return shares[size_t(a)] > shares[size_t(b)]; });
+    tbb::parallel_for(
+        tbb::blocked_range<size_t>(0, order.size(), 1),
+        [&](const tbb::blocked_range<size_t>& r) {
+          Worker& w = workers_.local();
+          auto start = std::chrono::steady_clock::now();
+          for (size_t k = r.begin(); k != r.end(); ++k) {
+            const int t = order[k];
+            refine_tile(w, all[size_t(t)], shares[size_t(t)], values);
+          }
+          w.pixel_seconds +=
+              std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        },
+        tbb::simple_partitioner());
+  }
   finish_summaries([&](int i) { return values[size_t(i)]; });
 }
 

@@ -172,12 +172,23 @@ TEST(AdaptiveRender, CyclesPresetDilatesToTheNeighbours) {
           << x << " " << y;
 }
 
-// A pixel that shows as white whatever its noise gets nothing: with the bright side at 4, the
-// edge pixels' robust mean luminance (about 0.6 * 4) is above white, so no pixel is refined.
-TEST(AdaptiveRender, DisplayPresetSpendsNothingOnWhitePixels) {
-  Scene scene = make_scene("adaptive", {float_param("threshold", 1e-6f)});
-  RenderStats stats = render(scene, 1, RGB(4));
-  EXPECT_EQ(stats.max_spp, 16u);
+// A pixel that shows as white whatever its noise counts only its linear error (at a tenth of
+// the weight of a display error near white): with the bright side at 4 (the edge pixels'
+// robust mean luminance about 0.6 * 4, above white) the edge stops earlier at the same
+// threshold than with a bright side below white, although its radiance spreads five times as
+// much.
+TEST(AdaptiveRender, DisplayPresetCountsOnlyTheLinearErrorOfWhitePixels) {
+  Scene white = make_scene("adaptive", {float_param("threshold", 2e-3f)});
+  Scene grey = make_scene("adaptive", {float_param("threshold", 2e-3f)});
+  render(white, 1, RGB(4));
+  render(grey, 1);
+  long long white_edge = 0, grey_edge = 0;
+  for (int y = 0; y < kRes; ++y) {
+    white_edge += white.film->pixel_samples({kEdgeColumn, y});
+    grey_edge += grey.film->pixel_samples({kEdgeColumn, y});
+  }
+  EXPECT_GT(white_edge, 16 * kRes);  // refined all the same
+  EXPECT_LT(white_edge, grey_edge);
 }
 
 TEST(AdaptiveRender, DisplayPresetTargetIsExactAndDeterministic) {

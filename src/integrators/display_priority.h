@@ -4,8 +4,9 @@
 //   spread_j   = slope_j * value_j * n_j^p
 // value_j is the criterion's value of pixel j with its n_j samples and p the criterion's
 // count_power(), so spread_j no longer falls with n (for cs-sqrt it is the standard deviation
-// of the luminance). slope_j is the slope of the film's response (exposure, then sRGB) at the
-// pixel's robust mean luminance, and 0 at or above display white.
+// of the luminance). slope_j is sqrt(s^2 + c), s the slope of the film's response (exposure,
+// then sRGB) at the pixel's robust mean luminance (0 at or above display white) and c the
+// weight of linear error.
 //
 // Why each part:
 //   - 1/n: the next b samples lower a pixel's squared error by sigma^2 b / (n (n + b)), so
@@ -14,6 +15,8 @@
 //   - slope: images are judged on display values; a linear error in a dark pixel shows more,
 //     and none shows in a pixel that is white anyway (a light seen directly).
 //   - robust mean (without the largest sample): one firefly must not move the slope.
+//   - a small weight for the linear error besides the display one (display_priority.cpp):
+//     a pixel above white still gets samples when its linear noise is large.
 //   - the neighbours, the pixel itself weighted 1/8 of each of them: a pixel's sample count
 //     then depends little on its own samples, which bounds the bias of stopping on them (Kirk
 //     and Arvo: pixels stopped early are the ones whose samples happened to miss the rare
@@ -61,20 +64,23 @@ class DisplayPriority {
   DisplayPriority(int width, int height, float exposure, float count_power, int tile_size);
 
   // Records pixel i's criterion value with n samples and its luminance statistics. Different
-  // threads may record different pixels at once.
+  // threads may record pixels of different tiles at once.
   void record(int i, float criterion_value, int n, const ValueStats& luminance);
-  // From now on, neighbours in another tile count with the spreads recorded so far.
+  // From now on, neighbours in another tile count with the spreads recorded so far. Called
+  // once the first samples of every pixel are recorded, and again whenever no tile is being
+  // refined.
   void freeze();
-  // The priority of pixel i with n samples, from the spreads recorded for its neighbourhood.
+  // The priority of pixel i with n samples, from the spreads recorded for its neighbourhood
+  // (after freeze()).
   float priority(int i, int n) const;
-  // The pixel's squared spread as last recorded (the pooled quantity, before the 1/n).
-  float squared_spread(int i) const { return squared_spread_[size_t(i)]; }
 
  private:
   int width_, height_, tile_size_;
   float exposure_, count_power_;
   std::vector<float> squared_spread_;  // per pixel
-  std::vector<float> frozen_;          // per pixel after freeze(), else empty
+  // Per pixel after freeze(): the weighted sum of its neighbourhood's squared spreads (those
+  // in other tiles as frozen), kept up to date by record(), and the sum of the weights.
+  std::vector<double> pooled_, weight_;
 };
 
 }  // namespace entropic

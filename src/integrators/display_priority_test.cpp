@@ -35,9 +35,10 @@ TEST(DisplayPriority, SlopeOfTheFilmsResponse) {
 // A 3x3 image; every pixel's luminance is 0.001, so slope = 12.92 throughout.
 TEST(DisplayPriority, PoolsTheNeighbourhoodWithTheOwnPixelAtOneEighth) {
   const ValueStats dark = stats_of({0.001, 0.001});
-  const double s = 12.92;
+  const double s = std::sqrt(12.92 * 12.92 + 0.01);  // the slope with the linear weight
   DisplayPriority p(3, 3, 1, 0, 16);  // count power 0: the spread is slope * value
   for (int i = 0; i < 9; ++i) p.record(i, 1, 2, dark);
+  p.freeze();
   p.record(0, 2, 2, dark);  // corner
   p.record(4, 8, 2, dark);  // centre
   // Centre: 7 neighbours of spread^2 s^2, the corner 4 s^2, itself 64 s^2 at weight 1/8:
@@ -53,7 +54,7 @@ TEST(DisplayPriority, PoolsTheNeighbourhoodWithTheOwnPixelAtOneEighth) {
 // freeze(), pixel 1 sees pixel 2 as it was then, and pixel 0 as it is now.
 TEST(DisplayPriority, AfterFreezeAnotherTilesNeighbourCountsAsItWas) {
   const ValueStats dark = stats_of({0.001, 0.001});
-  const double s = 12.92;
+  const double s = std::sqrt(12.92 * 12.92 + 0.01);
   DisplayPriority p(3, 1, 1, 0, 2);
   for (int i = 0; i < 3; ++i) p.record(i, 1, 2, dark);
   p.freeze();
@@ -69,13 +70,16 @@ TEST(DisplayPriority, CountPowerTakesTheCriterionsOwnFallOut) {
   const ValueStats dark = stats_of({0.001, 0.001});
   DisplayPriority p(1, 1, 1, 1, 16);  // a lone pixel is its own neighbourhood
   p.record(0, 0.5f, 4, dark);     // a (1/n)-weighted value of 0.5 at n = 4: spread 2 * slope
-  EXPECT_NEAR(p.priority(0, 4), 12.92 * 2 / 4, 1e-5);
+  p.freeze();
+  EXPECT_NEAR(p.priority(0, 4), std::sqrt(12.92 * 12.92 + 0.01) * 2 / 4, 1e-5);
 }
 
-TEST(DisplayPriority, WhitePixelsHaveNoPriority) {
+// Above white only the linear error counts, with weight sqrt(0.01).
+TEST(DisplayPriority, WhitePixelsCountOnlyTheirLinearError) {
   DisplayPriority p(1, 1, 1, 0, 16);
   p.record(0, 1, 4, stats_of({2, 3, 2, 50}));  // robust mean 7/3, above white
-  EXPECT_EQ(p.priority(0, 4), 0);
+  p.freeze();
+  EXPECT_NEAR(p.priority(0, 4), 0.1 / 4, 1e-6);
 }
 
 }  // namespace

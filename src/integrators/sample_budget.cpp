@@ -46,22 +46,24 @@ std::vector<int> proportional_shares(const std::vector<double>& weights, long lo
   return counts;
 }
 
-std::vector<double> equal_priority_counts(const std::vector<float>& spread, int initial,
-                                          int max_spp, long long total) {
+std::vector<double> equal_priority_counts(const std::vector<float>& spread,
+                                          const std::vector<int>& have, int max_spp,
+                                          long long total) {
   auto counts_at = [&](double lambda, std::vector<double>* out) {
     double sum = 0;
     for (size_t i = 0; i < spread.size(); ++i) {
-      const double n = std::clamp(double(spread[i]) / lambda, double(initial), double(max_spp));
+      const double low = double(std::min(have[i], max_spp));
+      const double n = std::clamp(double(spread[i]) / lambda, low, double(max_spp));
       sum += n;
       if (out) (*out)[i] = n;
     }
     return sum;
   };
   // The sum falls as lambda grows; bisect on log lambda between a level where every pixel
-  // with a spread is at max_spp and one where every pixel keeps its first samples.
+  // with a spread is at max_spp and one where every pixel keeps what it has.
   const float largest = spread.empty() ? 0 : *std::max_element(spread.begin(), spread.end());
-  double lo = std::log(1e-30), hi = std::log(std::max(double(largest), 1e-30) / initial) + 1;
-  for (int step = 0; step < 100; ++step) {
+  double lo = std::log(1e-30), hi = std::log(std::max(double(largest), 1e-30)) + 1;
+  for (int step = 0; step < 64; ++step) {  // from 1e-30 to the largest spread: 2^-64 of it
     const double mid = 0.5 * (lo + hi);
     (counts_at(std::exp(mid), nullptr) > double(total) ? lo : hi) = mid;
   }

@@ -14,11 +14,13 @@ namespace entropic {
 std::vector<int> proportional_shares(const std::vector<double>& weights, long long extra,
                                      const std::vector<int>& caps);
 
-// The counts n_i = clamp(spread_i / lambda, initial, max_spp) whose sum is `total`: where
-// giving the next samples to the highest spread_i / n_i ends (every pixel that got more than
-// its first samples at spread / n = lambda). If no lambda reaches the total (too few pixels
-// with a spread), the pixels with a spread get max_spp and the sum falls short.
-std::vector<double> equal_priority_counts(const std::vector<float>& spread, int initial,
-                                          int max_spp, long long total);
+// The counts n_i = clamp(spread_i / lambda, have_i, max_spp) whose sum is `total`: where
+// giving the next samples to the highest spread_i / n_i ends, from pixels that have have_i
+// samples (every pixel that gets more ends at spread / n = lambda). If no lambda reaches the
+// total (too few pixels with a spread), the pixels with a spread get max_spp and the sum
+// falls short.
+std::vector<double> equal_priority_counts(const std::vector<float>& spread,
+                                          const std::vector<int>& have, int max_spp,
+                                          long long total);
 
 }  // namespace entropic

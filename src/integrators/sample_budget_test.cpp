@@ -27,7 +27,7 @@ TEST(SampleBudget, ProportionalSharesWithoutWeightsAreEven) {
 TEST(SampleBudget, EqualPriorityCountsAreProportionalToTheSpread) {
   // Spreads 1, 2, 3, 0 with 2 first samples and a total of 20: the last pixel keeps its 2,
   // the others get spread / lambda with 6 / lambda = 18, lambda = 1/3: 3, 6, 9.
-  std::vector<double> n = equal_priority_counts({1, 2, 3, 0}, 2, 10, 20);
+  std::vector<double> n = equal_priority_counts({1, 2, 3, 0}, {2, 2, 2, 2}, 10, 20);
   ASSERT_EQ(n.size(), 4u);
   EXPECT_NEAR(n[0], 3, 1e-6);
   EXPECT_NEAR(n[1], 6, 1e-6);
@@ -37,15 +37,23 @@ TEST(SampleBudget, EqualPriorityCountsAreProportionalToTheSpread) {
 
 TEST(SampleBudget, EqualPriorityCountsClampAtMaxSpp) {
   // maxspp 8 holds the third at 8: 3 / lambda = 20 - 8 - 2 = 10, lambda = 0.3.
-  std::vector<double> n = equal_priority_counts({1, 2, 3, 0}, 2, 8, 20);
+  std::vector<double> n = equal_priority_counts({1, 2, 3, 0}, {2, 2, 2, 2}, 8, 20);
   EXPECT_NEAR(n[0], 10.0 / 3, 1e-6);
   EXPECT_NEAR(n[1], 20.0 / 3, 1e-6);
   EXPECT_EQ(n[2], 8);
   EXPECT_EQ(n[3], 2);
   // Too big a total: the pixels with a spread reach maxspp, the sum falls short.
-  n = equal_priority_counts({1, 0}, 2, 8, 100);
+  n = equal_priority_counts({1, 0}, {2, 2}, 8, 100);
   EXPECT_EQ(n[0], 8);
   EXPECT_EQ(n[1], 2);
+}
+
+TEST(SampleBudget, EqualPriorityCountsKeepWhatPixelsHave) {
+  // Equal spreads, one pixel already at 8 of a total of 12: lambda = 1/4, so the first keeps
+  // its 8 (more than 1 / lambda) and the second gets the other 4.
+  std::vector<double> n = equal_priority_counts({1, 1}, {8, 2}, 16, 12);
+  EXPECT_EQ(n[0], 8);
+  EXPECT_NEAR(n[1], 4, 1e-6);
 }
 
 }  // namespace
