@@ -67,11 +67,13 @@ struct Cell {
 
 struct PixelTree {
   std::vector<CriterionSample> samples;
+  std::vector<float> weights;  // the film filter's weight of each sample
   std::vector<Cell> cells;  // the grid cell of each sample, for quadrant membership
   std::vector<int> index;
   std::vector<TreeLeaf> leaves;
   void clear() {
     samples.clear();
+    weights.clear();
     cells.clear();
     index.clear();
     leaves.clear();
@@ -489,7 +491,11 @@ void AdaptiveRenderer::fill_node(Worker& w, Point2i pixel, PixelTree& tree, Tree
       sampler.start_pixel_sample(pixel, index);
       Point2 u = sampler.get_pixel_2d();
       Point2 p(qx + u.x * half, qy + u.y * half);  // in cells
-      tree.samples.push_back(shade(w, Point2(pixel.x + p.x / grid, pixel.y + p.y / grid)));
+      // The tree divides the film filter's sample domain: its quadrants are parts of the
+      // filter's footprint of equal filter mass (for the box filter, of the pixel's area).
+      FilterSample fs = film_.filter().sample(Point2(p.x / grid, p.y / grid));
+      tree.samples.push_back(shade(w, Point2(pixel.x + 0.5f + fs.p.x, pixel.y + 0.5f + fs.p.y)));
+      tree.weights.push_back(fs.weight);
       tree.cells.push_back({uint8_t(std::min(int(p.x), qx + half - 1)),
                             uint8_t(std::min(int(p.y), qy + half - 1))});
       tree.index.push_back(index);
@@ -544,16 +550,21 @@ void AdaptiveRenderer::grow_tree(Worker& w, Point2i pixel, PixelTree& tree) {
 }
 
 void AdaptiveRenderer::finish_tree(Worker& w, int i, const PixelTree& tree) {
-  // Eq. 4.24: a leaf is the mean of its (equal-area strata) samples; a node the mean of its
-  // children, so the pixel is the area-weighted sum of its leaves.
-  RGB value(0);
+  // Eq. 4.24 over the filter's sample domain: a leaf is the mean of its (equal-measure strata)
+  // samples; a node the mean of its children, so the pixel is the measure-weighted sum of its
+  // leaves, of the filter-weighted colours over that of the weights (the film's own ratio;
+  // with the box filter every weight is 1 and this is the thesis' pixel mean).
+  RGB sum(0);
+  double weight_sum = 0;
   for (const TreeLeaf& leaf : tree.leaves) {
-    RGB sum(0);
-    for (int k = 0; k < s_.node_samples; ++k)
-      sum += film_.clamp_sample(
-          film_value(tree.samples[size_t(tree.index[size_t(leaf.first + k)])]));
-    value += sum / float(s_.node_samples) / float(1 << (2 * (leaf.level - 1)));
+    const float measure = 1.0f / float(1 << (2 * (leaf.level - 1)));
+    for (int k = 0; k < s_.node_samples; ++k) {
+      const size_t j = size_t(tree.index[size_t(leaf.first + k)]);
+      sum += film_.clamp_sample(film_value(tree.samples[j])) * (tree.weights[j] * measure);
+      weight_sum += double(tree.weights[j]) * measure;
+    }
   }
+  const RGB value = weight_sum != 0 ? sum / float(weight_sum) : RGB(0);
   const Point2i pixel = pixel_of(i);
   const int spp = int(tree.samples.size());
   film_.set_pixel(pixel, value, spp);

@@ -2,16 +2,25 @@
 // pixel gets under the batch (thesis ch. 6), tree (sec. 4.4) and supersample (sec. 4.3)
 // schemes. Called by RayIntegrator::render() when the scene's sampler is adaptive.
 //
-// All three work in synchronous rounds over the whole image (a round's pixels are traced in
-// parallel with TBB, and the next round is chosen only after all of them are done), so the
-// image is bitwise identical for any thread count. Every pixel sample index is traced at most
-// once and in order, so the base sampler's values are those of a uniform render.
+// The thesis and cycles presets of the batch scheme, the tree and supersample work in
+// synchronous rounds over the whole image (a round's pixels are traced in parallel with TBB,
+// and the next round is chosen only after all of them are done). The display preset (the
+// default) has no rounds: after the first pass each 16x16 tile gets its share of the budget
+// and spends it on one thread, the next batch always to its pixel of highest priority, the
+// tiles in parallel; the budget is shared out in 8 phases, each from the spreads at its start
+// (integrators/sample_budget.h), and a tile sees its neighbour tiles' pixels as they were then
+// (integrators/display_priority.h). Either way the image is bitwise identical for any thread
+// count. Every pixel sample index is traced at most once and in order, so the base sampler's
+// values are those of a uniform render.
 //
 // Reconstruction: batch and supersample add their samples to the film through its pixel
 // filter, like a uniform render (the thesis' box filter is PixelFilter "box" with radius 0.5).
-// The tree writes its own estimate, the area-weighted mean of its leaves (eq. 4.24), directly
-// as the pixel value, bypassing the film's filter (box reconstruction inside the pixel, as
-// the thesis does); maxcomponentvalue still clamps each sample.
+// The tree divides the film filter's sample domain (the square that the filter maps onto its
+// footprint, in parts of equal filter mass) and writes its own estimate as the pixel value:
+// eq. 4.24's measure-weighted mean of its leaves, of the filter-weighted colours over that of
+// the filter weights, so it converges to the film filter's value; with the box filter of
+// radius 0.5 it is the thesis' area-weighted mean inside the pixel. maxcomponentvalue still
+// clamps each sample.
 //
 // A target average (targetspp) is met by spending a global budget in priority order instead
 // of searching for a threshold: every round gives the next samples (a batch, or a split of a
@@ -38,8 +47,9 @@
 //
 // Memory: batch and supersample keep one NodeSummary per pixel. The tree with a threshold
 // keeps only the pixels being refined; with targetspp it keeps every sample of the image until
-// the budget is spent (about 40 bytes per sample: the sample, its cell and its index), since
-// any leaf may still be split in a later round.
+// the budget is spent (about 31 bytes per sample: 20 for the sample, 4 for its filter weight,
+// 2 for its cell, about 5 in the nodes' index lists), since any leaf may still be split in a
+// later round.
 #pragma once
 
 #include "integrators/ray_integrator.h"

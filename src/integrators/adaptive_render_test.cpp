@@ -46,9 +46,11 @@ Parameter string_param(const std::string& n, const std::string& v) {
 }
 
 Scene make_scene(const std::string& sampler, std::vector<Parameter> sampler_params,
-                 int res = kRes) {
+                 int res = kRes, const std::string& filter = "box",
+                 std::vector<Parameter> filter_params = {}) {
   Scene scene;
-  scene.filter = filter_registry().create("box", ParamDict({}, loc()), FilterContext{}, loc());
+  scene.filter = filter_registry().create(filter, ParamDict(std::move(filter_params), loc()),
+                                          FilterContext{}, loc());
   scene.film = film_registry().create(
       "rgb",
       ParamDict({int_param("xresolution", res), int_param("yresolution", res),
@@ -261,6 +263,32 @@ TEST(AdaptiveRender, TreeSamplesAreNodeSamplesTimesLeaves) {
   RGB edge = scene.film->pixel_rgb({kEdgeColumn, 5});
   EXPECT_GT(edge.r, 0.1f);
   EXPECT_LT(edge.r, 1.0f);
+}
+
+// The tree reconstructs through the film's filter. The edge (screen x = 0.05) is at pixel
+// x = 8.4, 0.1 left of the edge column's centre; through a triangle filter of radius 2 the
+// bright side has 0.5 + 0.1 (2 - 0.05) / 4 = 0.549 of the column's filter mass, so its red is
+// 0.1 + 0.549 * 0.9 = 0.594, where box reconstruction inside the pixel gives 0.1 + 0.6 * 0.9
+// = 0.64. The tree's column is within 0.025 of the filter's value (0.575: the tree stops
+// some leaves whose 8 samples missed the other side, a bias of its own) and so far from the
+// box's; each pixel is within 0.05 of a uniform render's.
+TEST(AdaptiveRender, TreeReconstructsThroughTheFilmFilterAtAnEdge) {
+  auto filter_params = [] { return std::vector<Parameter>{float_param("xradius", 2),
+                                                          float_param("yradius", 2)}; };
+  Scene uniform = make_scene("sobol", {int_param("pixelsamples", 512)}, kRes, "triangle",
+                             filter_params());
+  Scene tree = make_scene(
+      "adaptive", {string_param("scheme", "tree"), float_param("threshold", 1e-4f)}, kRes,
+      "triangle", filter_params());
+  render(uniform);
+  render(tree);
+  double sum = 0;
+  for (int y = 0; y < kRes; ++y) {
+    const float r = tree.film->pixel_rgb({kEdgeColumn, y}).r;
+    EXPECT_NEAR(r, uniform.film->pixel_rgb({kEdgeColumn, y}).r, 0.05) << y;
+    sum += r;
+  }
+  EXPECT_NEAR(sum / kRes, 0.594, 0.025);
 }
 
 TEST(AdaptiveRender, SupersampleCapsAtMaxSppAndKeepsTheExactTotal) {
