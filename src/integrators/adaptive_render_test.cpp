@@ -45,28 +45,35 @@ Parameter string_param(const std::string& n, const std::string& v) {
   return make_string_param(ParamType::String, n, {v}, loc());
 }
 
-Scene make_scene(const std::string& sampler, std::vector<Parameter> sampler_params) {
+Scene make_scene(const std::string& sampler, std::vector<Parameter> sampler_params,
+                 int res = kRes, const std::string& filter = "box",
+                 std::vector<Parameter> filter_params = {}) {
   Scene scene;
-  scene.filter = filter_registry().create("box", ParamDict({}, loc()), FilterContext{}, loc());
+  scene.filter = filter_registry().create(filter, ParamDict(std::move(filter_params), loc()),
+                                          FilterContext{}, loc());
   scene.film = film_registry().create(
       "rgb",
-      ParamDict({int_param("xresolution", kRes), int_param("yresolution", kRes),
+      ParamDict({int_param("xresolution", res), int_param("yresolution", res),
                  bool_param("writemaps", true)},
                 loc()),
       FilmContext{scene.filter}, loc());
   scene.camera = camera_registry().create("orthographic", ParamDict({}, loc()),
-                                          CameraContext{Transform(), {kRes, kRes}}, loc());
+                                          CameraContext{Transform(), {res, res}}, loc());
   scene.sampler = sampler_registry().create(sampler, ParamDict(std::move(sampler_params), loc()),
-                                            SamplerContext{{kRes, kRes}}, loc());
+                                            SamplerContext{{res, res}}, loc());
   return scene;
 }
 
-RenderStats render(Scene& scene, int threads = 1, RGB bright = RGB(1, 0.8f, 0.6f)) {
-  EdgeIntegrator integrator(bright);
+RenderStats render_with(RayIntegrator& integrator, Scene& scene, int threads) {
   tbb::task_arena arena(threads);
   RenderStats stats;
   arena.execute([&] { stats = integrator.render(scene, RenderOptions{true}); });
   return stats;
+}
+
+RenderStats render(Scene& scene, int threads = 1, RGB bright = RGB(1, 0.8f, 0.6f)) {
+  EdgeIntegrator integrator(bright);
+  return render_with(integrator, scene, threads);
 }
 
 // The spp channel must equal the film's own sample counts; returns their sum.
@@ -167,12 +174,23 @@ TEST(AdaptiveRender, CyclesPresetDilatesToTheNeighbours) {
           << x << " " << y;
 }
 
-// A pixel that shows as white whatever its noise gets nothing: with the bright side at 4, the
-// edge pixels' robust mean luminance (about 0.6 * 4) is above white, so no pixel is refined.
-TEST(AdaptiveRender, DisplayPresetSpendsNothingOnWhitePixels) {
-  Scene scene = make_scene("adaptive", {float_param("threshold", 1e-6f)});
-  RenderStats stats = render(scene, 1, RGB(4));
-  EXPECT_EQ(stats.max_spp, 16u);
+// A pixel that shows as white whatever its noise counts only its linear error (at a tenth of
+// the weight of a display error near white): with the bright side at 4 (the edge pixels'
+// robust mean luminance about 0.6 * 4, above white) the edge stops earlier at the same
+// threshold than with a bright side below white, although its radiance spreads five times as
+// much.
+TEST(AdaptiveRender, DisplayPresetCountsOnlyTheLinearErrorOfWhitePixels) {
+  Scene white = make_scene("adaptive", {float_param("threshold", 2e-3f)});
+  Scene grey = make_scene("adaptive", {float_param("threshold", 2e-3f)});
+  render(white, 1, RGB(4));
+  render(grey, 1);
+  long long white_edge = 0, grey_edge = 0;
+  for (int y = 0; y < kRes; ++y) {
+    white_edge += white.film->pixel_samples({kEdgeColumn, y});
+    grey_edge += grey.film->pixel_samples({kEdgeColumn, y});
+  }
+  EXPECT_GT(white_edge, 16 * kRes);  // refined all the same
+  EXPECT_LT(white_edge, grey_edge);
 }
 
 TEST(AdaptiveRender, DisplayPresetTargetIsExactAndDeterministic) {
@@ -247,6 +265,32 @@ TEST(AdaptiveRender, TreeSamplesAreNodeSamplesTimesLeaves) {
   EXPECT_LT(edge.r, 1.0f);
 }
 
+// The tree reconstructs through the film's filter. The edge (screen x = 0.05) is at pixel
+// x = 8.4, 0.1 left of the edge column's centre; through a triangle filter of radius 2 the
+// bright side has 0.5 + 0.1 (2 - 0.05) / 4 = 0.549 of the column's filter mass, so its red is
+// 0.1 + 0.549 * 0.9 = 0.594, where box reconstruction inside the pixel gives 0.1 + 0.6 * 0.9
+// = 0.64. The tree's column is within 0.025 of the filter's value (0.575: the tree stops
+// some leaves whose 8 samples missed the other side, a bias of its own) and so far from the
+// box's; each pixel is within 0.05 of a uniform render's.
+TEST(AdaptiveRender, TreeReconstructsThroughTheFilmFilterAtAnEdge) {
+  auto filter_params = [] { return std::vector<Parameter>{float_param("xradius", 2),
+                                                          float_param("yradius", 2)}; };
+  Scene uniform = make_scene("sobol", {int_param("pixelsamples", 512)}, kRes, "triangle",
+                             filter_params());
+  Scene tree = make_scene(
+      "adaptive", {string_param("scheme", "tree"), float_param("threshold", 1e-4f)}, kRes,
+      "triangle", filter_params());
+  render(uniform);
+  render(tree);
+  double sum = 0;
+  for (int y = 0; y < kRes; ++y) {
+    const float r = tree.film->pixel_rgb({kEdgeColumn, y}).r;
+    EXPECT_NEAR(r, uniform.film->pixel_rgb({kEdgeColumn, y}).r, 0.05) << y;
+    sum += r;
+  }
+  EXPECT_NEAR(sum / kRes, 0.594, 0.025);
+}
+
 TEST(AdaptiveRender, SupersampleCapsAtMaxSppAndKeepsTheExactTotal) {
   // 12.5 spp: 3200 samples, 1152 beyond the first 8 of every pixel. The 16 edge pixels would
   // take 72 each, so they are capped at maxspp 64 (56 extra each, 896); the other 256 go to the
@@ -305,6 +349,71 @@ TEST(AdaptiveRender, TreeTargetSppSplitsTheHighestLeavesFirstAndIsDeterministic)
   EXPECT_EQ(s3.camera_samples, 2048u + 341 * 24);
   EXPECT_NEAR(s3.avg_spp, 40, 40 * 0.02);
   EXPECT_GT(more.film->pixel_samples({0, 0}), 8);
+}
+
+// Rare bright paths, the case where stopping on a pixel's own samples biases it (Kirk and
+// Arvo): grey 0.05, except with probability p = 0.02 + 0.05 (x + 1) (x the camera ray's screen
+// position in [-1, 1]) grey 0.8, decided by the sample's next dimension. The image's mean
+// luminance is 0.05 + 0.75 * 0.07 = 0.1025 (p's mean over the screen is its centre value).
+class RareLightIntegrator final : public RayIntegrator {
+ public:
+  RGB Li(const Scene&, const Ray& ray, Sampler& sampler, ScratchBuffer&, RayCounters& counters,
+         FirstHit*) const override {
+    ++counters.rays;
+    const float p = 0.02f + 0.05f * (ray.o.x + 1);
+    return sampler.get_1d() < p ? RGB(0.8f) : RGB(0.05f);
+  }
+
+ protected:
+  void prepare(const Scene&) override {}
+};
+
+// The signed relative bias of the image's mean luminance against the analytic 0.1025.
+double mean_luminance_bias(const std::string& sampler, std::vector<Parameter> params) {
+  constexpr int kBiasRes = 128;
+  Scene scene = make_scene(sampler, std::move(params), kBiasRes);
+  RareLightIntegrator integrator;
+  render_with(integrator, scene, 2);
+  double sum = 0;
+  for (int y = 0; y < kBiasRes; ++y)
+    for (int x = 0; x < kBiasRes; ++x) sum += scene.film->pixel_rgb({x, y}).luminance();
+  return sum / (kBiasRes * kBiasRes) / 0.1025 - 1;
+}
+
+// The default set-up keeps the mean luminance within 0.5% at 60 spp on average. The uniform
+// render shows how close the sample values come to the analytic mean (sobol), and the thesis
+// preset that the test sees a stopping bias where there is one.
+TEST(AdaptiveRender, DefaultSetUpBiasIsBelowHalfAPercent) {
+  const double uniform = mean_luminance_bias("sobol", {int_param("pixelsamples", 64)});
+  const double display = mean_luminance_bias("adaptive", {float_param("targetspp", 60)});
+  const double thesis = mean_luminance_bias(
+      "adaptive", {float_param("targetspp", 60), string_param("preset", "thesis")});
+  EXPECT_LT(std::abs(uniform), 0.001) << uniform;
+  EXPECT_LT(std::abs(display), 0.005) << display;
+  EXPECT_LT(thesis, -0.01) << thesis;
+}
+
+// The display preset refines tiles of 16 x 16 pixels on their own threads: a 40 x 40 image has
+// nine of them (the last row and column narrower), and its samples and image are the same
+// for one and two threads.
+TEST(AdaptiveRender, DisplayPresetTilesAreBitwiseTheSameForAnyThreadCount) {
+  constexpr int kTiledRes = 40;
+  RareLightIntegrator integrator;
+  std::vector<Scene> scenes;
+  for (int threads = 1; threads <= 2; ++threads) {
+    scenes.push_back(make_scene("adaptive", {float_param("targetspp", 24)}, kTiledRes));
+    render_with(integrator, scenes.back(), threads);
+  }
+  long long total = 0;
+  for (int y = 0; y < kTiledRes; ++y)
+    for (int x = 0; x < kTiledRes; ++x) {
+      total += scenes[0].film->pixel_samples({x, y});
+      for (size_t k = 1; k < scenes.size(); ++k) {
+        EXPECT_EQ(scenes[k].film->pixel_samples({x, y}), scenes[0].film->pixel_samples({x, y}));
+        EXPECT_EQ(scenes[k].film->pixel_rgb({x, y}).r, scenes[0].film->pixel_rgb({x, y}).r);
+      }
+    }
+  EXPECT_EQ(total, 24LL * kTiledRes * kTiledRes);  // the budget to the sample
 }
 
 TEST(AdaptiveRender, CriterionTimeIsMeasuredForEveryScheme) {
