@@ -21,6 +21,15 @@ if(ENTROPIC_FUZZ)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# The tests under AddressSanitizer (with LeakSanitizer) and UndefinedBehaviorSanitizer, any
+# compiler: `make sanitize` builds build-sanitize/ with it and runs ctest there.
+option(ENTROPIC_SANITIZE "Build with AddressSanitizer, LeakSanitizer and UBSan" OFF)
+if(ENTROPIC_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
   set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})

@@ -6,7 +6,7 @@ CMAKE_FLAGS ?=
 # each other's objects.
 export CCACHE_BASEDIR ?= $(CURDIR)
 
-.PHONY: render test deps configure build fuzz
+.PHONY: render test deps configure build sanitize fuzz
 
 render: build
 	$(BUILD_DIR)/entropic render scenes/cornell-box/scene.pbrt --outfile cornell-box.exr --outfile cornell-box.png
@@ -22,6 +22,19 @@ configure: deps
 
 build: configure
 	cmake --build $(BUILD_DIR) -j $(JOBS)
+
+# Every test under AddressSanitizer, LeakSanitizer and UBSan, built into build-sanitize/ at -O1
+# with debug information and assertions (the test suite stays within a few minutes); any
+# report fails the test. The leaks suppressed (fuzz/lsan.supp) are inside libraries.
+SANITIZE_DIR ?= build-sanitize
+SANITIZER_ENV = ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1 \
+  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1:abort_on_error=1 \
+  LSAN_OPTIONS=suppressions=$(CURDIR)/fuzz/lsan.supp
+sanitize: deps
+	cmake -S . -B $(SANITIZE_DIR) -G Ninja -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g" \
+	  -DENTROPIC_SANITIZE=ON $(CMAKE_FLAGS)
+	$(SANITIZER_ENV) cmake --build $(SANITIZE_DIR) -j $(JOBS)
+	cd $(SANITIZE_DIR) && $(SANITIZER_ENV) ctest --output-on-failure -j $(JOBS)
 
 # The libFuzzer targets (fuzz/) built with clang, AddressSanitizer and UBSan into build-fuzz/,
 # each run for FUZZ_SECONDS (default 60).

@@ -32,6 +32,22 @@ TEST_F(Cli, SceneWithoutSubcommandRendersToo) {
   EXPECT_TRUE(fs::exists(dir_ / "a.exr"));
 }
 
+// A scene with nothing in its world renders (black, as pbrt-v4 would) but says why.
+TEST_F(Cli, EmptySceneWarnsThatTheImageWillBeBlack) {
+  std::string text = kSphereScene;
+  text.erase(text.find("LightSource"));
+  std::string scene = write("empty.pbrt", text);
+  Result r = run("render " + scene + " --quiet --outfile " + (dir_ / "e.exr").string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find(scene + ":5:1: warning: the scene has no shapes and no lights: the "
+                                  "image will be black"),
+            std::string::npos)
+      << r.output;
+  r = run("render " + write("lit.pbrt", kSphereScene) + " --quiet --outfile " +
+          (dir_ / "l.exr").string());
+  EXPECT_EQ(r.output.find("warning"), std::string::npos) << r.output;
+}
+
 TEST_F(Cli, UnknownPluginIsAnErrorWithLocationAndChoices) {
   std::string scene = write("bad.pbrt", std::string(kSphereScene) + "Shape \"spere\"\n");
   Result r = run("render " + scene + " --outfile " + (dir_ / "bad.exr").string());

@@ -2,6 +2,7 @@
 
 #include <set>
 
+#include "core/memory.h"
 #include "materials/albedo.h"
 #include "shapes/shape.h"
 #include "textures/texture.h"
@@ -163,12 +164,25 @@ BuiltScene build_scene(const SceneDescription& d) {
     placements.push_back({use.name, use.instance_to_world});
   }
 
+  if (d.shapes.empty() && d.instance_uses.empty() && d.lights.empty())
+    warn(d.world_begin, "the scene has no shapes and no lights: the image will be black");
   for (const LightEntity& l : d.lights)
     scene.lights.push_back(light_registry().create(
         l.name, l.params, LightContext{l.light_to_world, d.search_directory}, l.loc));
 
-  scene.geometry = std::make_unique<EmbreeScene>(std::move(world), std::move(instances),
-                                                 std::move(placements));
+  // Embree reports its own failures (its allocations included) as std::runtime_error.
+  std::string what = fmt::format("building the ray-tracing structure of {} shapes and {} "
+                                 "object instances", world.size(), placements.size());
+  try {
+    scene.geometry = reporting_out_of_memory(d.world_begin, what, [&] {
+      return std::make_unique<EmbreeScene>(std::move(world), std::move(instances),
+                                           std::move(placements));
+    });
+  } catch (const SceneError&) {
+    throw;
+  } catch (const std::runtime_error& e) {
+    throw_error(d.world_begin, "{} failed: {}", what, e.what());
+  }
   scene.materials = materials.all();
   for (auto& light : scene.lights) {
     light->preprocess(scene.bounds());

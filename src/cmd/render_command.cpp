@@ -99,7 +99,11 @@ int run_render(const RenderArgs& args) {
   if (files.empty()) files.push_back(built.scene.film->settings().filename);
   // A folder that is missing or read-only, or a format nobody writes, is known before the
   // render and must not cost it.
-  for (const std::string& file : files) check_image_writable(file);
+  Bounds2i pixels = built.scene.film->pixel_bounds();
+  for (const std::string& file : files) {
+    check_image_writable(file);
+    check_free_space(file, estimated_image_bytes(file, pixels.width(), pixels.height(), 3));
+  }
 
   RenderOptions options;
   options.quiet = args.quiet;

@@ -1,6 +1,11 @@
 #include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
 
 #include "core/color.h"
+#include "core/memory.h"
 #include "core/param_dict.h"
 #include "core/registry.h"
 #include "core/sampling.h"
@@ -131,6 +136,33 @@ TEST(ParamDict, SpectrumNumbersComeInWavelengthValuePairs) {
   EXPECT_EQ(error_of({}), "s.pbrt:3:5: error: found no" + pairs_needed);
 }
 
+// A spectrum file holds the same pairs, with comments and commas, beside the scene file that
+// names it; it gives the colour the same numbers give inline.
+TEST(ParamDict, SpectrumFilesHoldThePairsBesideTheScene) {
+  std::filesystem::path dir = std::filesystem::temp_directory_path() /
+                              ("entropic-spd-" + std::to_string(getpid()));
+  std::filesystem::create_directories(dir);
+  std::ofstream((dir / "red.spd").string()) << "# a red\n400 0.1, 550 0.2\n\n700 0.9 # end\n";
+  std::ofstream((dir / "bad.spd").string()) << "400 0.1\n550 1e99\n";
+  FileLoc at = test_file_loc((dir / "s.pbrt").string(), 4, 7);
+  auto file_rgb = [&](const std::string& file) {
+    return ParamDict({make_string_param(ParamType::Spectrum, "kd", {file}, at)}).get_rgb("kd");
+  };
+  RGB inline_rgb =
+      *ParamDict({number_param(ParamType::Spectrum, "kd", {400, 0.1, 550, 0.2, 700, 0.9})})
+           .get_rgb("kd");
+  EXPECT_EQ(*file_rgb("red.spd"), inline_rgb);
+  try {
+    file_rgb("bad.spd");
+    ADD_FAILURE();
+  } catch (const SceneError& e) {  // 1e99 does not fit in a float
+    EXPECT_EQ(std::string(e.what()), at.to_string() + ": error: spectrum file '" +
+                                         (dir / "bad.spd").string() +
+                                         "' line 2: '1e99' is not a finite number");
+  }
+  std::filesystem::remove_all(dir);
+}
+
 TEST(Sampling, PiecewiseConstant1DInvertsItsCdf) {
   std::vector<float> f{1, 3, 0, 4};
   PiecewiseConstant1D d(f);
@@ -167,6 +199,34 @@ TEST(Sampling, PiecewiseConstant1DGuidedSearchMatchesTheCdfEverywhere) {
     EXPECT_LE(below / 15.001f, u + 1e-6f);
     EXPECT_GT((below + f[off]) / 15.001f, u - 1e-6f);
   }
+}
+
+
+
+// Allocation failures become errors at the directive: std::bad_alloc, and std::length_error
+// from a container asked for more than it can hold (reserve past max_size() throws it before
+// allocating anything).
+TEST(Memory, AllocationFailuresAreErrorsAtTheDirective) {
+  FileLoc at{source_file("scene.pbrt"), 3, 1};
+  auto message_of = [&](auto make) {
+    try {
+      reporting_out_of_memory(at, "building the thing", make);
+    } catch (const SceneError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(message_of([]() -> int { throw std::bad_alloc(); }),
+            "scene.pbrt:3:1: error: out of memory while building the thing");
+  EXPECT_EQ(message_of([] {
+              std::vector<double> v;
+              v.reserve(v.max_size() + 1);
+              return v.size();
+            }),
+            "scene.pbrt:3:1: error: out of memory while building the thing");
+  EXPECT_EQ(reporting_out_of_memory(at, "adding", [] { return 2 + 3; }), 5);
+  EXPECT_THROW(reporting_out_of_memory(at, "failing", []() -> int { throw std::logic_error("x"); }),
+               std::logic_error);  // anything else passes through
 }
 
 }  // namespace

@@ -27,6 +27,16 @@ std::string FileLoc::to_string() const {
   return fmt::format("{}:{}:{}", file->path, line, column);
 }
 
+std::string printable_word(const std::string& word) {
+  std::string shown;
+  for (char c : word) {
+    auto u = static_cast<unsigned char>(c);
+    if (u < 0x20 || u == 0x7f) shown += fmt::format("\\x{:02x}", u);
+    else shown += c;
+  }
+  return shown;
+}
+
 std::shared_ptr<const SourceFile> source_file(std::string path, FileLoc included_from) {
   return std::make_shared<const SourceFile>(SourceFile{std::move(path), std::move(included_from)});
 }

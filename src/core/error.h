@@ -43,6 +43,10 @@ class SceneError : public std::runtime_error {
   std::string message_;
 };
 
+// A word from an input file as a message shows it: control bytes (and DEL) as \xNN, so that
+// a binary file's bytes cannot garble the terminal or hide in the message.
+std::string printable_word(const std::string& word);
+
 template <typename... Args>
 [[noreturn]] void throw_error(const FileLoc& loc, fmt::format_string<Args...> f, Args&&... args) {
   throw SceneError(loc, fmt::format(f, std::forward<Args>(args)...));

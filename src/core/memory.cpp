@@ -18,4 +18,8 @@ std::optional<std::string> memory_shortfall(double bytes) {
                      available / kGiB);
 }
 
+void throw_out_of_memory(const FileLoc& loc, const std::string& what) {
+  throw_error(loc, "out of memory while {}", what);
+}
+
 }  // namespace entropic

@@ -3,8 +3,12 @@
 // that the error names the estimate instead of "std::bad_alloc".
 #pragma once
 
+#include <new>
 #include <optional>
+#include <stdexcept>
 #include <string>
+
+#include "core/error.h"
 
 namespace entropic {
 
@@ -15,5 +19,20 @@ double physical_memory_bytes();
 // process); otherwise "about X GiB, more than this machine's Y GiB allow", for an error that
 // says what needed it.
 std::optional<std::string> memory_shortfall(double bytes);
+
+// Runs `make`; an allocation that fails in it (std::bad_alloc, or std::length_error from a
+// container asked for more than it can hold) becomes "out of memory while WHAT" at `loc`, the
+// directive that asked for the work.
+[[noreturn]] void throw_out_of_memory(const FileLoc& loc, const std::string& what);
+template <typename F>
+auto reporting_out_of_memory(const FileLoc& loc, const std::string& what, F&& make) {
+  try {
+    return make();
+  } catch (const std::bad_alloc&) {
+    throw_out_of_memory(loc, what);
+  } catch (const std::length_error&) {
+    throw_out_of_memory(loc, what);
+  }
+}
 
 }  // namespace entropic

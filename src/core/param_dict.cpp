@@ -3,11 +3,15 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
+#include <cstdlib>
 #include <filesystem>
-#include <fstream>
+#include <limits>
+#include <sstream>
 #include <stdexcept>
 
 #include "core/color.h"
+#include "core/file_path.h"
 
 namespace entropic {
 
@@ -234,32 +238,33 @@ std::vector<std::string> ParamDict::get_strings(const std::string& name) const {
 
 namespace {
 
-// Reads a spectrum file of whitespace-separated (wavelength, value) pairs; '#' starts a comment.
+// Reads a spectrum file of (wavelength, value) pairs separated by whitespace or commas; '#'
+// starts a comment.
 RGB read_spectrum_file(const Parameter& p, const std::string& file) {
   std::filesystem::path path(file);
   if (path.is_relative() && p.loc.file)
     path = std::filesystem::path(p.loc.file->path).parent_path() / path;
-  std::ifstream in(path);
-  if (!in)
-    throw_error(p.loc, "'{}' is neither a named spectrum ({}) nor a readable spectrum file", file,
-                named_spectrum_list());
+  std::string text;
+  try {
+    text = read_file(path.string());
+  } catch (const FileReadError& e) {
+    throw_error(p.loc, "'{}' is neither a named spectrum ({}) nor a readable spectrum file: {}",
+                file, named_spectrum_list(), e.what());
+  }
+  std::replace(text.begin(), text.end(), ',', ' ');
   std::vector<float> lambda, values;
-  std::string line;
+  std::istringstream lines(text);
+  std::string line, word;
   bool wavelength = true;
-  while (std::getline(in, line)) {
-    line = line.substr(0, line.find('#'));
-    size_t pos = 0;
-    while (pos < line.size()) {
-      size_t used = 0;
-      float v;
-      try {
-        v = std::stof(line.substr(pos), &used);
-      } catch (const std::exception&) {
-        if (line.find_first_not_of(" \t\r,", pos) == std::string::npos) break;
-        throw_error(p.loc, "spectrum file '{}' has a non-numeric value", path.string());
-      }
-      pos += used;
-      (wavelength ? lambda : values).push_back(v);
+  for (int number = 1; std::getline(lines, line); ++number) {
+    std::istringstream words(line.substr(0, line.find('#')));
+    while (words >> word) {
+      char* end = nullptr;
+      double v = std::strtod(word.c_str(), &end);
+      if (end == word.c_str() || *end || !(std::abs(v) <= std::numeric_limits<float>::max()))
+        throw_error(p.loc, "spectrum file '{}' line {}: '{}' is not a finite number",
+                    path.string(), number, printable_word(word));
+      (wavelength ? lambda : values).push_back(float(v));
       wavelength = !wavelength;
     }
   }

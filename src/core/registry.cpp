@@ -52,8 +52,4 @@ const std::string& RegistryBase::resolve(const std::string& name, const FileLoc&
   return i->name;
 }
 
-void RegistryBase::report_out_of_memory(const std::string& name, const FileLoc& loc) const {
-  throw_error(loc, "out of memory while creating {} '{}'", kind_, name);
-}
-
 }  // namespace entropic

@@ -7,12 +7,12 @@
 
 #include <functional>
 #include <map>
-#include <new>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "core/error.h"
+#include "core/memory.h"
 #include "core/param_dict.h"
 
 namespace entropic {
@@ -38,9 +38,6 @@ class RegistryBase {
   void add_info(PluginInfo info);
   // The canonical name, or throws "unknown <kind> 'x'; available: ...".
   const std::string& resolve(const std::string& name, const FileLoc& loc) const;
-  // An allocation that failed while plugin `name` was being created, as an error at the
-  // directive that asked for it.
-  [[noreturn]] void report_out_of_memory(const std::string& name, const FileLoc& loc) const;
 
  private:
   std::string kind_;
@@ -70,14 +67,9 @@ class Registry : public RegistryBase {
                  const FileLoc& loc) const {
     const std::string& canonical = resolve(name, loc);
     params.bind_schema(info(canonical));
-    Product product;
-    try {
-      product = factories_.at(canonical)(params, ctx);
-    } catch (const std::bad_alloc&) {
-      report_out_of_memory(canonical, loc);
-    } catch (const std::length_error&) {  // a container asked for more than it can hold
-      report_out_of_memory(canonical, loc);
-    }
+    Product product =
+        reporting_out_of_memory(loc, fmt::format("creating {} '{}'", kind(), canonical),
+                                [&] { return factories_.at(canonical)(params, ctx); });
     params.report_unused();
     params.bind_schema(nullptr);
     return product;

@@ -4,10 +4,13 @@
 #include <fmt/format.h>
 
 #include <array>
+#include <cctype>
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
 #include <stdexcept>
+
+#include <sys/statvfs.h>
 
 #include "core/file_path.h"
 #include "core/memory.h"
@@ -106,6 +109,28 @@ void check_image_writable(const std::string& path) {
     throw_io_error("write", path,
                    fmt::format("no image format is known for the extension '{}'",
                                std::filesystem::path(path).extension().string()));
+}
+
+double estimated_image_bytes(const std::string& path, int width, int height, int channels) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  for (char& c : ext) c = char(std::tolower((unsigned char)c));
+  return double(width) * height * channels * (ext == ".exr" ? 4 : 1);
+}
+
+void check_free_space(const std::string& path, double bytes) {
+  std::filesystem::path folder = std::filesystem::path(path).parent_path();
+  if (folder.empty()) folder = ".";
+  struct statvfs fs;
+  if (statvfs(folder.c_str(), &fs) != 0) return;  // unknown: the write will say what is wrong
+  double free_bytes = double(fs.f_bavail) * double(fs.f_frsize);
+  if (bytes <= free_bytes) return;
+  auto size = [](double b) {
+    constexpr double kMiB = double(1 << 20), kGiB = double(1 << 30);
+    return b < kGiB ? fmt::format("{:.1f} MiB", b / kMiB) : fmt::format("{:.1f} GiB", b / kGiB);
+  };
+  throw_io_error("write", path,
+                 fmt::format("it needs about {} and the folder '{}' has {} free", size(bytes),
+                             folder.string(), size(free_bytes)));
 }
 
 void warn_non_finite_texels(Image& image, const std::string& path, const FileLoc& requested_at) {

@@ -43,6 +43,15 @@ class Image {
 // written: its folder is missing or not writable, or no format writer knows its extension.
 void check_image_writable(const std::string& path);
 
+// The bytes an image file takes uncompressed: width × height × channels values of 32 bits for
+// .exr (entropic writes float EXR) and of 8 bits for the other formats.
+double estimated_image_bytes(const std::string& path, int width, int height, int channels);
+// Throws as check_image_writable does when the file system of `path`'s folder has fewer than
+// `bytes` free for an unprivileged user: a disk too full for the image is then known before the
+// render rather than after it. (Compression rarely halves a render's noisy pixels, so the
+// uncompressed size is the estimate.)
+void check_free_space(const std::string& path, double bytes);
+
 // Sets every NaN or infinite value of a texture or environment map to 0, which would otherwise
 // turn whole paths into NaN, with one warning at `requested_at` that gives their number.
 void warn_non_finite_texels(Image& image, const std::string& path, const FileLoc& requested_at);

@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 #include <gtest/gtest.h>
+
+#include <cmath>
 #include <OpenImageIO/imageio.h>
 #include <unistd.h>
 
@@ -156,6 +158,27 @@ TEST_F(ImageFiles, FailedWriteThrowsAndLeavesNoFile) {
         << e.what();
   }
   EXPECT_THROW(write_image(path("out.notaformat"), im), std::runtime_error);
+  EXPECT_EQ(file_count(), 0u);
+}
+
+// The free-space check before a render: the estimate is the uncompressed size, and a folder
+// whose file system cannot hold it (no disk has 2^60 bytes free) is an error naming both sizes.
+TEST_F(ImageFiles, AnImageLargerThanTheFreeSpaceIsAnErrorBeforeWriting) {
+  EXPECT_EQ(estimated_image_bytes("a.exr", 100, 50, 3), 60000.0);  // 32-bit floats
+  EXPECT_EQ(estimated_image_bytes("a.EXR", 100, 50, 4), 80000.0);
+  EXPECT_EQ(estimated_image_bytes("a.png", 100, 50, 3), 15000.0);  // 8 bits
+  EXPECT_NO_THROW(check_free_space(path("small.exr"), 60000));
+  try {
+    check_free_space(path("huge.exr"), std::ldexp(1.0, 60));
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    std::string m = e.what();
+    EXPECT_NE(m.find("cannot write image '" + path("huge.exr") +
+                     "': it needs about 1073741824.0 GiB and the folder '"),
+              std::string::npos)
+        << m;
+    EXPECT_NE(m.find(" free"), std::string::npos) << m;
+  }
   EXPECT_EQ(file_count(), 0u);
 }
 

@@ -71,9 +71,8 @@ void import_mgf(const std::string& path, ParserTarget& target, const FileLoc& lo
     std::vector<Parameter> film;
     if (iso) film.push_back(Parameter{ParamType::Float, "iso", {*iso}, {}, {}, at, false});
     target.film("rgb", ParamDict(std::move(film), at), at);
-    if (scene.meshes.empty())
-      warn(at, "the MGF scene has no geometry: the image will be black");
-    else if (!iso)
+    // An empty scene is warned about as any scene is (build_scene).
+    if (!scene.meshes.empty() && !iso)
       warn(at, "the MGF scene has no emitter (no material with 'ed' > 0): the image will be black");
     target.world_begin(at);
   }

@@ -31,7 +31,7 @@ bool is_real(const std::string& w) {
 }  // namespace
 
 double parse_mgf_real(const std::string& word, const char* what, const FileLoc& loc) {
-  if (!is_real(word)) throw_error(loc, "'{}': '{}' is not a number", what, word);
+  if (!is_real(word)) throw_error(loc, "'{}': '{}' is not a number", what, printable_word(word));
   return std::strtod(word.c_str(), nullptr);
 }
 
@@ -39,7 +39,7 @@ int parse_mgf_integer(const std::string& word, const char* what, const FileLoc& 
   size_t i = (!word.empty() && (word[0] == '+' || word[0] == '-')) ? 1 : 0;
   bool ok = i < word.size();
   for (size_t k = i; k < word.size() && ok; ++k) ok = std::isdigit((unsigned char)word[k]);
-  if (!ok) throw_error(loc, "'{}': '{}' is not an integer", what, word);
+  if (!ok) throw_error(loc, "'{}': '{}' is not an integer", what, printable_word(word));
   constexpr long long limit = std::numeric_limits<int>::max();
   errno = 0;
   long long v = std::strtoll(word.c_str(), nullptr, 10);

@@ -93,6 +93,8 @@ class Reader {
   template <typename T>
   void context(Context<T>& c, const MgfLine& l, const FileLoc& at, const char* kind);
   void xf_block(const MgfFile& file, size_t index, size_t end, size_t* last);
+  // Counts the instances `spec` is about to make against kMaxMgfArrayInstances.
+  void add_instances(const MgfTransformSpec& spec, const char* entity, const FileLoc& at);
   void include(const MgfFile& file, const MgfLine& l, const FileLoc& at);
   void color_entity(const MgfLine& l, const FileLoc& at);
   void material_entity(const MgfLine& l, const FileLoc& at);
@@ -114,6 +116,7 @@ class Reader {
   std::vector<fs::path> open_files_;
   std::map<std::pair<int, bool>, size_t> mesh_of_;  // (material, smooth) -> mesh
   int last_material_ = -1;
+  double array_instances_ = 0;  // made so far, for kMaxMgfArrayInstances
   size_t unknown_entities_ = 0;  // lines ignored, the first of them at first_unknown_
   FileLoc first_unknown_;
   std::string first_unknown_word_;
@@ -202,7 +205,7 @@ void Reader::context(Context<T>& c, const MgfLine& l, const FileLoc& at, const c
     c.current_name.clear();
     return;
   }
-  if (!valid_name(w[1])) throw_error(at, "'{}': illegal name '{}'", w[0], w[1]);
+  if (!valid_name(w[1])) throw_error(at, "'{}': illegal name '{}'", w[0], printable_word(w[1]));
   if (w.size() == 2) {
     auto it = c.named.find(w[1]);
     if (it == c.named.end()) throw_error(at, "undefined {} '{}'", kind, w[1]);
@@ -283,10 +286,10 @@ size_t Reader::entity(const MgfFile& file, size_t index, size_t end) {
              k == "torus") {
     primitive(l, at);
   } else if (options_.strict) {
-    throw_error(at, "unknown MGF entity '{}'", k);
+    throw_error(at, "unknown MGF entity '{}'", printable_word(k));
   } else if (unknown_entities_++ == 0) {
     first_unknown_ = at;
-    first_unknown_word_ = k;
+    first_unknown_word_ = printable_word(k);
   }
   return index;
 }
@@ -310,6 +313,7 @@ void Reader::xf_block(const MgfFile& file, size_t index, size_t end, size_t* las
     else if (depth-- == 0) break;
   }
   if (close >= end) throw_error(at, "'xf': the array's body is not ended by a bare 'xf' in this file");
+  add_instances(spec, "xf", at);
   for (MgfInstances instance(spec); !instance.done(); instance.next()) {
     size_t depth = transforms_.size();
     transforms_.push_back(transforms_.back() * instance.transform());
@@ -321,10 +325,21 @@ void Reader::xf_block(const MgfFile& file, size_t index, size_t end, size_t* las
   *last = close;
 }
 
+void Reader::add_instances(const MgfTransformSpec& spec, const char* entity, const FileLoc& at) {
+  if (!spec.has_arrays()) return;
+  double n = spec.instance_count();
+  if (array_instances_ + n > kMaxMgfArrayInstances)
+    throw_error(at, "'{}': {} array instances{} exceed the limit of {} per MGF scene", entity,
+                n, array_instances_ > 0 ? fmt::format(" after {} others", array_instances_) : "",
+                kMaxMgfArrayInstances);
+  array_instances_ += n;
+}
+
 void Reader::include(const MgfFile& file, const MgfLine& l, const FileLoc& at) {
   count(l, 1, size_t(-1), at);
   std::string path = relative_to(file, l.words[1]);
   MgfTransformSpec spec = parse_mgf_transform(std::span(l.words).subspan(2), at);
+  add_instances(spec, "i", at);
   for (MgfInstances instance(spec); !instance.done(); instance.next()) {
     transforms_.push_back(transforms_.back() * instance.transform());
     run_file(path, at);

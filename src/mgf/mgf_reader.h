@@ -15,6 +15,11 @@ namespace entropic {
 // and 10^5 (asked for by mistake) would be 10^11.
 constexpr int kMaxMgfDivisions = 256;
 
+// At most this many instances of `xf -a` array bodies and `i FILE -a` includes in one scene
+// (nested arrays multiply): a million instances of a triangle is a million triangles, and
+// `xf -a 9999999` with an empty body would otherwise take seconds for nothing.
+constexpr double kMaxMgfArrayInstances = 1e6;
+
 struct MgfOptions {
   int divisions = 5;  // facets per quarter circle of curved primitives (reference default 5)
   // Unknown entities and impossible chromaticities are errors instead of warnings (the

@@ -149,6 +149,13 @@ TEST(MgfReader, IncludesTakeTheEnclosingTransform) {
 TEST(MgfReader, ErrorsNameTheLine) {
   EXPECT_EQ(error_of("v a =\nfoo 1 2\n", true), kData + "test.mgf:2: error: unknown MGF entity 'foo'");
   EXPECT_EQ(error_of("cxy 1\n"), kData + "test.mgf:1: error: 'cxy' needs 2 arguments, found 1");
+  // Control bytes of a binary file are shown escaped, not sent to the terminal.
+  EXPECT_EQ(error_of("\x01\x1b[2J 1\n", true),
+            kData + "test.mgf:1: error: unknown MGF entity '\\x01\\x1b[2J'");
+  EXPECT_EQ(warnings_of("v a =\nx\x7f 1\n"),
+            kData + "test.mgf:2: warning: unknown MGF entity 'x\\x7f' ignored; 1 line with "
+                    "unknown entities in all (--mgf-strict makes them errors)\n");
+  EXPECT_EQ(error_of("p 1 \x02 3\n"), kData + "test.mgf:1: error: 'p': '\\x02' is not a number");
   EXPECT_EQ(error_of("\n\nrd x\n"), kData + "test.mgf:3: error: 'rd': 'x' is not a number");
   EXPECT_EQ(error_of("m nope\n"), kData + "test.mgf:1: error: undefined material 'nope'");
   EXPECT_EQ(error_of("xf\n"), kData + "test.mgf:1: error: 'xf': no transform to end");
@@ -229,6 +236,22 @@ TEST(MgfReader, ArraysAreLinearInTheirSize) {
   EXPECT_EQ(error_of("xf -a 3000000000 -t 1 0 0\n"),
             kData + "test.mgf:1: error: 'xf': 3000000000 is outside the integer range "
                     "-2147483647 to 2147483647");
+}
+
+// Array instances are bounded in all (kMaxMgfArrayInstances), so an empty body repeated ten
+// million times is an error at once, and nested arrays count their product: the inner array's
+// 1000th run would be instance 1,001,001.
+TEST(MgfReader, ArrayInstancesAreBoundedInAll) {
+  EXPECT_EQ(error_of("xf -a 9999999\nxf\n"),
+            kData + "test.mgf:1: error: 'xf': 9999999 array instances exceed the limit of "
+                    "1000000 per MGF scene");
+  EXPECT_EQ(error_of("xf -a 1000\nxf -a 1000\nxf\nxf\n"),
+            kData + "test.mgf:2: error: 'xf': 1000 array instances after 1000000 others exceed "
+                    "the limit of 1000000 per MGF scene");
+  EXPECT_EQ(error_of("xf -a 100000 -a 100000 -a 100000 -a 100000\nxf\n"),
+            kData + "test.mgf:1: error: 'xf': 1e+20 array instances exceed the limit of 1000000 "
+                    "per MGF scene");
+  EXPECT_NO_THROW(read("xf -a 1000 -a 1000\nxf\n"));  // the limit itself is allowed
 }
 
 TEST(MgfReader, ErrorsInIncludedFilesNameTheIncludeLine) {

@@ -22,6 +22,13 @@ bool MgfTransformSpec::has_arrays() const {
   return false;
 }
 
+double MgfTransformSpec::instance_count() const {
+  double n = 1;
+  for (const auto& g : groups)
+    if (g.array) n *= g.count;
+  return n;
+}
+
 MgfInstances::MgfInstances(const MgfTransformSpec& spec)
     : spec_(spec), index_(spec.groups.size(), 0) {
   for (const auto& g : spec.groups) {

@@ -21,6 +21,8 @@ struct MgfTransformGroup {
 struct MgfTransformSpec {
   std::vector<MgfTransformGroup> groups;
   bool has_arrays() const;
+  // The product of the array sizes (1 without arrays), as a double: it can pass 2^64.
+  double instance_count() const;
 };
 
 // The instances of a spec's arrays in order (the last array varies fastest), each transform

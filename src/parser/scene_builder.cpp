@@ -145,6 +145,7 @@ void SceneBuilder::world_begin(FileLoc loc) {
     throw_error(loc, "WorldBegin inside the {} at {}", opener(pushed_.back().kind),
                 pushed_.back().loc.to_string());
   in_world_ = true;
+  scene_.world_begin = loc;
   state_.ctm = Transform();
   state_.active = ActiveTransformKind::All;
   coordinate_systems_["world"] = Transform();

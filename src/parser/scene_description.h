@@ -66,6 +66,7 @@ struct SceneDescription {
   CameraEntity camera;
   SceneEntity film, sampler, filter, integrator, accelerator;
   std::string search_directory;  // folder of the main scene file
+  FileLoc world_begin;           // where WorldBegin was
   ParamDict options;             // Option directives ("bool disablepixeljitter" ...)
   // entropic's --diffuse-only: every material becomes Lambertian with its albedo (the scene as
   // the radiosity integrator sees it, for path-traced references of radiosity).
