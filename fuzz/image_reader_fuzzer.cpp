@@ -11,18 +11,37 @@
 
 #include "image/image.h"
 
-extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
-  if (size == 0) return 0;
-  static const char* kExtensions[] = {".png", ".exr", ".hdr", ".pfm", ".tga", ".ppm", ".jpg"};
+namespace {
+
+const char* const kExtensions[] = {".png", ".exr", ".hdr", ".pfm", ".tga", ".ppm", ".jpg"};
+
+// Writes `size` bytes as a file with extension `ext` and reads it as an image.
+void read_as_image(const char* data, size_t size, const char* ext) {
   // OpenImageIO reads files by name; /dev/shm keeps them in memory.
-  std::string path = "/dev/shm/entropic-fuzz-" + std::to_string(getpid()) +
-                     kExtensions[data[0] % (sizeof kExtensions / sizeof *kExtensions)];
-  std::ofstream(path, std::ios::binary).write(reinterpret_cast<const char*>(data + 1),
-                                              std::streamsize(size - 1));
+  std::string path = "/dev/shm/entropic-fuzz-" + std::to_string(getpid()) + ext;
+  std::ofstream(path, std::ios::binary).write(data, std::streamsize(size));
   try {
     entropic::read_image(path);
   } catch (const std::runtime_error&) {
   }
   unlink(path.c_str());
+}
+
+}  // namespace
+
+// A file that no reader takes makes OpenImageIO try every format plugin, and the first such
+// try initialises them all once: DCMTK's DICOM dictionary alone (a text file parsed with
+// sscanf) takes over a second under AddressSanitizer. That is start-up, not the input's cost,
+// so it happens here, outside libFuzzer's per-input timeout.
+extern "C" int LLVMFuzzerInitialize(int*, char***) {
+  const char text[] = "not an image\n";
+  for (const char* ext : kExtensions) read_as_image(text, sizeof text - 1, ext);
+  return 0;
+}
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  if (size == 0) return 0;
+  read_as_image(reinterpret_cast<const char*>(data + 1), size - 1,
+                kExtensions[data[0] % (sizeof kExtensions / sizeof *kExtensions)]);
   return 0;
 }
