@@ -3,6 +3,7 @@
 
 #include <memory>
 #include <optional>
+#include <vector>
 
 #include "core/interaction.h"
 #include "core/registry.h"
@@ -29,5 +30,10 @@ struct CameraContext {
 
 using CameraRegistry = Registry<std::shared_ptr<const Camera>, CameraContext>;
 CameraRegistry& camera_registry();
+
+// pbrt-v4's "shutteropen" and "shutterclose", which every camera takes: accepted, and a warning
+// when given, since entropic renders no motion blur.
+std::vector<ParamSpec> shutter_param_specs();
+void read_shutter_params(const ParamDict& params);
 
 }  // namespace entropic

@@ -162,5 +162,43 @@ TEST(OrthographicCamera, ThinLensRaysConvergeOnThePlaneOfFocus) {
   }
 }
 
+// pbrt-v4's spherical camera: film (u, v) on the sphere, then the map's z becomes camera y.
+// Latitude-longitude: theta = pi v from the top row, phi = 2 pi u from +x towards +y.
+TEST(SphericalCamera, EquirectangularDirectionsByHand) {
+  Transform world_to_camera = Transform::look_at({1, 2, 3}, {1, 2, 10}, {0, 1, 0});
+  Parameter mapping = make_string_param(ParamType::String, "mapping", {"equirectangular"}, {});
+  auto camera = make_camera("spherical", {mapping}, {200, 100}, world_to_camera.inverse());
+  Ray forward = ray_at(*camera, {50, 50});  // theta pi/2, phi pi/2: map +y, camera +z
+  expect_vec_near(forward.o, {1, 2, 3});
+  expect_vec_near(forward.d, {0, 0, 1});
+  expect_vec_near(ray_at(*camera, {120, 0}).d, {0, 1, 0});     // the top row looks up
+  expect_vec_near(ray_at(*camera, {70, 100}).d, {0, -1, 0});   // the bottom row down
+  // phi pi: map -x, camera -x, and the look-at's camera x is world +x (cross(up, forward)).
+  expect_vec_near(ray_at(*camera, {100, 50}).d, {-1, 0, 0}, 2e-5f);
+}
+
+// Equal-area (the default), in camera space: the square's centre is the map's +z (camera +y),
+// the middle of its right edge the map's +x (camera +x), of its bottom edge the map's +y
+// (camera +z), its corners the map's -z (camera -y).
+TEST(SphericalCamera, EqualAreaDirectionsByHand) {
+  auto camera = make_camera("spherical", {}, {64, 64});
+  expect_vec_near(ray_at(*camera, {32, 32}).d, {0, 1, 0});
+  expect_vec_near(ray_at(*camera, {64, 32}).d, {1, 0, 0}, 1e-4f);
+  expect_vec_near(ray_at(*camera, {32, 64}).d, {0, 0, 1}, 1e-4f);
+  expect_vec_near(ray_at(*camera, {0, 0}).d, {0, -1, 0}, 1e-4f);  // the corners: map -z
+  // Past an edge the map continues mirrored: just beyond the right edge's middle is just
+  // inside it, towards the bottom-left-to-top-right mirror image.
+  expect_vec_near(ray_at(*camera, {64.5f, 20}).d, ray_at(*camera, {63.5f, 44}).d, 1e-5f);
+  Parameter bad = make_string_param(ParamType::String, "mapping", {"cubemap"},
+                                    test_file_loc("s.pbrt", 4, 9));
+  try {
+    make_camera("spherical", {bad}, {64, 64});
+    ADD_FAILURE() << "no error";
+  } catch (const SceneError& e) {
+    EXPECT_STREQ(e.what(), "s.pbrt:4:9: error: unknown mapping 'cubemap'; available: equalarea, "
+                           "equirectangular");
+  }
+}
+
 }  // namespace
 }  // namespace entropic

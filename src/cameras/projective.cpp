@@ -10,16 +10,17 @@ RasterToScreen::RasterToScreen(const Bounds2& window, Point2i resolution)
             (window.max.y - window.min.y) / resolution.y) {}
 
 std::vector<ParamSpec> projective_param_specs() {
-  return {
+  std::vector<ParamSpec> specs{
       {"screenwindow", "float", "",
        "xmin xmax ymin ymax of the screen; default [-1, 1] on the shorter image axis"},
       {"frameaspectratio", "float", "", "width / height of the default screen window "
                                         "(default: that of the image)"},
       {"lensradius", "float", "0", "thin-lens aperture radius (0: pinhole)"},
       {"focaldistance", "float", "1000000", "distance to the plane in focus"},
-      {"shutteropen", "float", "0", "ignored: entropic renders no motion blur"},
-      {"shutterclose", "float", "1", "ignored: entropic renders no motion blur"},
   };
+  std::vector<ParamSpec> shutter = shutter_param_specs();
+  specs.insert(specs.end(), shutter.begin(), shutter.end());
+  return specs;
 }
 
 ProjectiveParams read_projective_params(const ParamDict& params, Point2i resolution) {
@@ -48,16 +49,7 @@ ProjectiveParams read_projective_params(const ParamDict& params, Point2i resolut
   if (!(out.lens.focal_distance > 0))
     throw_error(params.find("focaldistance")->loc, "'focaldistance' must be positive");
 
-  struct Shutter {
-    const char* name;
-    float default_value;
-  };
-  for (Shutter s : {Shutter{"shutteropen", 0}, Shutter{"shutterclose", 1}}) {
-    if (const Parameter* p = params.find(s.name)) {
-      params.get_float(s.name, s.default_value);  // validates the type and marks it used
-      warn(p->loc, "'{}' is ignored: entropic renders no motion blur", s.name);
-    }
-  }
+  read_shutter_params(params);
   return out;
 }
 

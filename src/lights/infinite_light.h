@@ -8,7 +8,7 @@
 #include "image/image.h"
 #include "lights/light.h"
 #include "lights/scene_sphere.h"
-#include "lights/sphere_mapping.h"
+#include "core/sphere_mapping.h"
 
 namespace entropic {
 

@@ -1,8 +1,10 @@
+// Tests of core/sphere_mapping (the environment-image and spherical-camera mappings); here
+// for the lights tests' chi-square support.
 #include <gtest/gtest.h>
 
 #include "core/rng.h"
 #include "core/sampling.h"
-#include "lights/sphere_mapping.h"
+#include "core/sphere_mapping.h"
 #include "lights/test_support.h"
 
 namespace entropic {

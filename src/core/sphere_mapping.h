@@ -1,5 +1,5 @@
-// Parameterisations of the unit sphere by the unit square, for environment images. In both,
-// image row 0 (the top of the file) is v = 0 and light-space +z is "up".
+// Parameterisations of the unit sphere by the unit square, for environment images and the
+// spherical camera. In both, image row 0 (the top of the file) is v = 0 and +z is "up".
 #pragma once
 
 #include <optional>

@@ -1,4 +1,4 @@
-#include "lights/sphere_mapping.h"
+#include "core/sphere_mapping.h"
 
 namespace entropic {
 
