@@ -11,6 +11,16 @@ int read_pixel_samples(const ParamDict& params) {
   return spp;
 }
 
+int read_power_of_two_pixel_samples(const ParamDict& params, const std::string& sampler) {
+  int spp = read_pixel_samples(params);
+  if ((spp & (spp - 1)) != 0)
+    warn(params.find("pixelsamples")->loc,
+         "{}: {} samples per pixel is not a power of two; the pixel's samples will be less "
+         "well stratified",
+         sampler, spp);
+  return spp;
+}
+
 Randomization read_randomization(const ParamDict& params, const std::string& sampler,
                                  std::span<const RandomizationName> valid) {
   std::string name = params.get_string("randomization", valid.front().name);

@@ -10,6 +10,9 @@ namespace entropic {
 
 // Reads "integer pixelsamples" (default 16) and checks that it is at least 1.
 int read_pixel_samples(const ParamDict& params);
+// The same for samplers whose pixels are stratified best at powers of two, with a warning
+// (naming `sampler`) for other counts.
+int read_power_of_two_pixel_samples(const ParamDict& params, const std::string& sampler);
 
 enum class Randomization { None, PermuteDigits, FastOwen, Owen, Xor };
 

@@ -120,12 +120,7 @@ const Registrar kRegistrar(
                 {"randomization", "string", "fastowen", "fastowen, owen, xor or none"},
                 {"seed", "integer", "0", "seed of the scrambling"}}},
     [](const ParamDict& params, const SamplerContext& ctx) -> std::shared_ptr<Sampler> {
-      int spp = read_pixel_samples(params);
-      if ((spp & (spp - 1)) != 0)
-        warn(params.find("pixelsamples")->loc,
-             "sobol: {} samples per pixel is not a power of two; the pixel's samples will be "
-             "less well stratified",
-             spp);
+      int spp = read_power_of_two_pixel_samples(params, "sobol");
       Randomization r = read_randomization(params, "sobol", kRandomizations);
       return std::make_shared<SobolSampler>(spp, ctx.film_resolution, r, params.get_int("seed", 0));
     });

@@ -203,5 +203,87 @@ TEST(SobolTables, TabulatedProductEqualsTheColumnLoop) {
     ASSERT_EQ(reversed[i], reverse_bits(tables[i])) << i;
 }
 
+// paddedsobol: in every 2D dimension pair (film position, lens, path) the 64 samples of a
+// pixel are a (0,6,2)-net, and every 1D dimension puts one sample in each of 64 equal bins,
+// for each randomisation; different dimensions pair the samples up differently (the padding).
+TEST(PaddedSobolSampler, EveryDimensionOfAPixelIsStratified) {
+  for (const char* randomization : {"fastowen", "owen", "permutedigits", "none"}) {
+    auto sampler = make_sampler(
+        "paddedsobol", {number_param(ParamType::Integer, "pixelsamples", {64}),
+                        string_param(ParamType::String, "randomization", {randomization})});
+    constexpr int kPairs = 3, kSingles = 2;
+    std::vector<std::vector<Point2>> pairs(kPairs);
+    std::vector<std::set<int>> bins(kSingles);
+    std::vector<std::vector<float>> singles(kSingles);
+    for (int i = 0; i < 64; ++i) {
+      sampler->start_pixel_sample({5, 7}, i, 0);
+      for (auto& pair : pairs) pair.push_back(sampler->get_2d());
+      for (int d = 0; d < kSingles; ++d) {
+        float u = sampler->get_1d();
+        singles[d].push_back(u);
+        bins[d].insert(int(u * 64));
+      }
+    }
+    for (const auto& pair : pairs) EXPECT_TRUE(is_02_net(pair, 6)) << randomization;
+    for (const auto& b : bins) EXPECT_EQ(b.size(), 64u) << randomization;
+    // The padding: the two 1D dimensions are not the same ordering of their strata.
+    int same_order = 0;
+    for (int i = 0; i < 64; ++i) same_order += int(singles[0][i] * 64) == int(singles[1][i] * 64);
+    EXPECT_LT(same_order, 16) << randomization;
+  }
+}
+
+// A value depends on (pixel, sample index, dimension) alone: starting at a dimension gives
+// what walking to it gives, and another pixel gets other values.
+TEST(PerPixelSobolSamplers, ValuesArePureFunctionsOfPixelIndexAndDimension) {
+  for (const char* name : {"paddedsobol", "zsobol"}) {
+    auto sampler = make_sampler(name, {number_param(ParamType::Integer, "pixelsamples", {16})});
+    sampler->start_pixel_sample({3, 4}, 9, 0);
+    sampler->get_2d();
+    sampler->get_1d();
+    float walked = sampler->get_1d();
+    sampler->start_pixel_sample({3, 4}, 9, 3);
+    EXPECT_EQ(sampler->get_1d(), walked) << name;
+    sampler->start_pixel_sample({4, 4}, 9, 3);
+    EXPECT_NE(sampler->get_1d(), walked) << name;
+  }
+}
+
+// zsobol: a pixel's samples are an aligned block of the (0,2)-sequence after the digit
+// shuffles, so each 2D dimension pair of a pixel is a (0,m,2)-net, and so is the union of the
+// four pixels of a 2x2 block of the Morton curve (a block four times larger), which a per-pixel
+// sampler such as paddedsobol does not give.
+TEST(ZSobolSampler, PixelsAndTheirMortonBlocksAreNets) {
+  for (const char* randomization : {"fastowen", "owen", "permutedigits", "none"}) {
+    auto sampler = make_sampler("zsobol",
+                                {number_param(ParamType::Integer, "pixelsamples", {16}),
+                                 string_param(ParamType::String, "randomization", {randomization})},
+                                {64, 64});
+    constexpr int kPairs = 3;
+    std::vector<std::vector<Point2>> block(kPairs);
+    for (Point2i pixel : {Point2i{6, 10}, Point2i{7, 10}, Point2i{6, 11}, Point2i{7, 11}}) {
+      std::vector<std::vector<Point2>> own(kPairs);
+      for (int i = 0; i < 16; ++i) {
+        sampler->start_pixel_sample(pixel, i, 0);
+        for (int d = 0; d < kPairs; ++d) own[d].push_back(sampler->get_2d());
+      }
+      for (int d = 0; d < kPairs; ++d) {
+        EXPECT_TRUE(is_02_net(own[d], 4)) << randomization << " dimension pair " << d;
+        block[d].insert(block[d].end(), own[d].begin(), own[d].end());
+      }
+    }
+    for (int d = 0; d < kPairs; ++d)
+      EXPECT_TRUE(is_02_net(block[d], 6)) << randomization << " block, dimension pair " << d;
+  }
+  // An odd log2(spp) (32 samples: a binary last digit) keeps the pixel's samples a net.
+  auto odd = make_sampler("zsobol", {number_param(ParamType::Integer, "pixelsamples", {32})}, {64, 64});
+  std::vector<Point2> points;
+  for (int i = 0; i < 32; ++i) {
+    odd->start_pixel_sample({9, 3}, i, 4);
+    points.push_back(odd->get_2d());
+  }
+  EXPECT_TRUE(is_02_net(points, 5));
+}
+
 }  // namespace
 }  // namespace entropic
