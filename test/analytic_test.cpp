@@ -38,7 +38,8 @@ TEST_P(WhiteFurnace, DiffuseSphereReturnsTheEnvironment) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Samplers, WhiteFurnace,
-                         ::testing::Values("independent", "stratified", "halton", "sobol"));
+                         ::testing::Values("independent", "stratified", "halton", "sobol", "paddedsobol",
+                                           "zsobol"));
 
 TEST(Analytic, DiffusePlaneUnderConstantSkyIsAlbedoTimesRadiance) {
   // An orthographic camera looks straight down at a large disk of albedo (0.2, 0.5, 0.8) lit by

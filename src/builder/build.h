@@ -10,10 +10,9 @@
 
 namespace entropic {
 
-// pbrt-v4's defaults for directives a scene leaves out, but "sobol" where pbrt-v4 takes
-// "zsobol" (entropic's images and references were made with it before zsobol existed), and
-// pbrt-v4's "volpath" is an alias of "path". The command-line overrides need them too.
-inline constexpr const char* kDefaultSampler = "sobol";
+// pbrt-v4's defaults for directives a scene leaves out ("volpath", pbrt-v4's default
+// integrator, is an alias of "path"). The command-line overrides need them too.
+inline constexpr const char* kDefaultSampler = "zsobol";
 inline constexpr const char* kDefaultIntegrator = "path";
 
 struct BuiltScene {
