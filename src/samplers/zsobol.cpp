@@ -8,6 +8,7 @@
 // the pairing of dimensions and the order of pixels along the curve are randomised.
 #include <algorithm>
 #include <array>
+#include <bit>
 
 #include "core/rng.h"
 #include "samplers/sampler.h"
@@ -46,7 +47,7 @@ uint64_t morton_2d(uint32_t x, uint32_t y) {
   return spread(x) | (spread(y) << 1);
 }
 
-int ceil_log2(uint32_t v) { return v <= 1 ? 0 : 32 - __builtin_clz(v - 1); }
+int ceil_log2(uint32_t v) { return v <= 1 ? 0 : int(std::bit_width(v - 1)); }
 
 class ZSobolSampler final : public Sampler {
  public:
