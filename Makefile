@@ -6,7 +6,7 @@ CMAKE_FLAGS ?=
 # each other's objects.
 export CCACHE_BASEDIR ?= $(CURDIR)
 
-.PHONY: render test regress deps configure build sanitize fuzz
+.PHONY: render test regress deps configure build sanitize fuzz fuzz-configure sanitize-input
 
 render: build
 	$(BUILD_DIR)/entropic render scenes/cornell-box/scene.pbrt --outfile cornell-box.exr --outfile cornell-box.png
@@ -42,12 +42,32 @@ sanitize: deps
 	$(SANITIZER_ENV) cmake --build $(SANITIZE_DIR) -j $(JOBS)
 	cd $(SANITIZE_DIR) && $(SANITIZER_ENV) ctest --output-on-failure -j $(JOBS)
 
-# The libFuzzer targets (fuzz/) built with clang, AddressSanitizer and UBSan into build-fuzz/,
-# each run for FUZZ_SECONDS (default 60).
+# The libFuzzer targets (fuzz/) built with clang, AddressSanitizer and UBSan into build-fuzz/
+# (-O1 -gline-tables-only, OSS-Fuzz's default flags), each run for FUZZ_SECONDS (default 60) or
+# until FUZZ_RUNS executions (default: no limit), whichever comes first.
+FUZZ_DIR ?= build-fuzz
 FUZZ_SECONDS ?= 60
-fuzz:
+FUZZ_RUNS ?= 0
+FUZZ_TARGETS = fuzz_pbrt_parser fuzz_mgf_reader fuzz_ply_reader fuzz_image_reader fuzz_diff_metrics
+# The modules that read input, whose unit tests CI runs under the sanitizers.
+INPUT_MODULES = core parser mgf shapes image textures
+space := $(subst ,, )
+fuzz-configure:
 	bash scripts/install-deps.sh --fuzz
-	CXX=clang++ cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DENTROPIC_FUZZ=ON
-	cmake --build build-fuzz -j $(JOBS) --target fuzz_pbrt_parser fuzz_mgf_reader fuzz_ply_reader \
-	  fuzz_image_reader fuzz_diff_metrics
-	bash scripts/run-fuzzers.sh build-fuzz $(FUZZ_SECONDS)
+	CXX=clang++ cmake -S . -B $(FUZZ_DIR) -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+	  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -gline-tables-only" -DENTROPIC_FUZZ=ON $(CMAKE_FLAGS)
+
+fuzz: fuzz-configure
+	cmake --build $(FUZZ_DIR) -j $(JOBS) --target $(FUZZ_TARGETS)
+	bash scripts/run-fuzzers.sh $(FUZZ_DIR) $(FUZZ_SECONDS) $(FUZZ_RUNS)
+
+# CI's sanitizer pass (README "Sanitizers and CI"): in build-fuzz/, the unit tests of the
+# modules that read input under ASan, LSan and UBSan, then a minute of fuzzing per target, which
+# first replays the seed corpora (every scene, mesh, image and bad-input file under scenes/ and
+# test/). The whole program under the sanitizers is `make sanitize`.
+sanitize-input: fuzz-configure
+	$(SANITIZER_ENV) cmake --build $(FUZZ_DIR) -j $(JOBS) --target $(FUZZ_TARGETS) \
+	  $(addprefix test_,$(INPUT_MODULES))
+	cd $(FUZZ_DIR) && $(SANITIZER_ENV) ctest --output-on-failure -j $(JOBS) \
+	  -L '^($(subst $(space),|,$(INPUT_MODULES)))$$'
+	bash scripts/run-fuzzers.sh $(FUZZ_DIR) $(FUZZ_SECONDS) $(FUZZ_RUNS)

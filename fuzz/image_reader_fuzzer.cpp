@@ -1,6 +1,7 @@
 // libFuzzer target: read_image (OpenImageIO, as textures and environment maps use it) on
 // arbitrary bytes. The first byte picks the file extension, which OpenImageIO tries first;
 // the rest is the file. A std::runtime_error is the expected answer to a bad file.
+#include <stdlib.h>
 #include <unistd.h>
 
 #include <cstddef>
@@ -29,11 +30,12 @@ void read_as_image(const char* data, size_t size, const char* ext) {
 
 }  // namespace
 
-// A file that no reader takes makes OpenImageIO try every format plugin, and the first such
-// try initialises them all once: DCMTK's DICOM dictionary alone (a text file parsed with
-// sscanf) takes over a second under AddressSanitizer. That is start-up, not the input's cost,
-// so it happens here, outside libFuzzer's per-input timeout.
+// Reading an image costs time in proportion to the pixels its header claims, and a few bytes can
+// claim gigabytes that the machine would allow; a bound of 16 MB (read_image's memory check)
+// keeps each input's time about its bytes. The first read through each reader initialises it:
+// that is start-up, done here, outside libFuzzer's per-input timeout.
 extern "C" int LLVMFuzzerInitialize(int*, char***) {
+  setenv("ENTROPIC_MEMORY_LIMIT_MB", "16", 1);
   const char text[] = "not an image\n";
   for (const char* ext : kExtensions) read_as_image(text, sizeof text - 1, ext);
   return 0;

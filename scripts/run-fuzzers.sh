@@ -1,13 +1,17 @@
 #!/usr/bin/env bash
-# Runs every fuzz target of a build made with -DENTROPIC_FUZZ=ON for SECONDS each, over seed
-# corpora taken from scenes/ and test/ (and kept in BUILD/corpus/ between runs), with the
-# format's dictionary; stops at the first crash, hang (over 1 s for one input) or
-# out-of-memory (over 2 GB). Prints one line per target with its executions.
-# Usage: scripts/run-fuzzers.sh BUILD SECONDS
+# Runs every fuzz target of a build made with -DENTROPIC_FUZZ=ON for SECONDS each (or until RUNS
+# executions, when RUNS is given and not 0), over seed corpora taken from scenes/ and test/ (and
+# kept in BUILD/corpus/ between runs), with the format's dictionary; stops at the first crash,
+# hang (over 1 s for one input) or out-of-memory (over 2 GB). libFuzzer first runs every seed
+# once, so each run also replays all the files the corpora hold. Prints one line per target
+# with its executions. TARGETS (space-separated names, default all) picks targets.
+# Usage: scripts/run-fuzzers.sh BUILD SECONDS [RUNS]
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 build="$1"
 seconds="$2"
+runs=-1  # libFuzzer's "no limit"
+if [ "${3:-0}" != 0 ]; then runs="$3"; fi
 
 seed() {  # seed TARGET EXTENSION...
   local dir="$build/corpus/$1"
@@ -20,11 +24,25 @@ seed() {  # seed TARGET EXTENSION...
 seed pbrt_parser pbrt
 seed mgf_reader mgf
 seed ply_reader ply
-seed image_reader png exr hdr pfm
+# fuzz_image_reader takes its extension from the first byte (an index into its list). Its seeds
+# are small files (fuzz/seeds/image has one per format and encoding): decoding a 200-kilobyte
+# reference image under the sanitizers takes tens of milliseconds an input.
+seed_images() {
+  local dir="$build/corpus/image_reader" index=0 file
+  mkdir -p "$dir"
+  for ext in png exr hdr pfm tga ppm jpg; do
+    while IFS= read -r -d '' file; do
+      local copy="$dir/$(basename "$file")"
+      [ -e "$copy" ] || { printf "\\$(printf %03o "$index")"; cat "$file"; } > "$copy"
+    done < <(find "$root/fuzz/seeds" "$root/scenes" "$root/test" -name "*.$ext" -size -16k -print0)
+    index=$((index + 1))
+  done
+}
+seed_images
 seed diff_metrics exr
 
 export LSAN_OPTIONS="suppressions=$root/fuzz/lsan.supp${LSAN_OPTIONS:+:$LSAN_OPTIONS}"
-for target in pbrt_parser mgf_reader ply_reader image_reader diff_metrics; do
+for target in ${TARGETS:-pbrt_parser mgf_reader ply_reader image_reader diff_metrics}; do
   dict=()
   case "$target" in
     pbrt_parser) dict=(-dict="$root/fuzz/pbrt.dict") ;;
@@ -33,8 +51,9 @@ for target in pbrt_parser mgf_reader ply_reader image_reader diff_metrics; do
   esac
   log="$build/fuzz_$target.log"
   "$build/fuzz_$target" "$build/corpus/$target" "${dict[@]}" -max_total_time="$seconds" \
-    -timeout=1 -rss_limit_mb=2048 -print_final_stats=1 -artifact_prefix="$build/$target-" \
+    -runs="$runs" -timeout=1 -rss_limit_mb=2048 -print_final_stats=1 -artifact_prefix="$build/$target-" \
     > "$log" 2>&1 || { tail -40 "$log"; echo "fuzz_$target: FAILED (log: $log)"; exit 1; }
-  runs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log")
-  echo "fuzz_$target: $runs executions in $seconds s, no crash, hang or out-of-memory"
+  executions=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log")
+  time=$(sed -n 's/^Done [0-9]* runs in \([0-9]*\) second.*/\1/p' "$log")
+  echo "fuzz_$target: $executions executions in ${time:-$seconds} s, no crash, hang or out-of-memory"
 done

@@ -176,6 +176,22 @@ TEST(Sampling, PiecewiseConstant1DInvertsItsCdf) {
   EXPECT_FLOAT_EQ(d.pdf(0.6f), 0.0f);
 }
 
+// ENTROPIC_MEMORY_LIMIT_MB replaces 80% of the physical memory as the bound, and a value that
+// is not a positive number is an error naming it.
+TEST(Memory, TheLimitFromTheEnvironmentReplacesThePhysicalMemory) {
+  ASSERT_EQ(unsetenv("ENTROPIC_MEMORY_LIMIT_MB"), 0);
+  EXPECT_FALSE(memory_shortfall(512.0 * (1 << 20)));  // every machine this runs on has 640 MiB
+  ASSERT_EQ(setenv("ENTROPIC_MEMORY_LIMIT_MB", "256", 1), 0);
+  EXPECT_FALSE(memory_shortfall(256.0 * (1 << 20)));
+  EXPECT_EQ(memory_shortfall(512.0 * (1 << 20)).value_or(""),
+            "about 0.5 GiB, more than the 0.2 GiB ENTROPIC_MEMORY_LIMIT_MB allows");
+  for (const char* bad : {"", "0", "-5", "12x", "nan", "inf"}) {
+    ASSERT_EQ(setenv("ENTROPIC_MEMORY_LIMIT_MB", bad, 1), 0);
+    EXPECT_THROW(memory_shortfall(1), std::runtime_error) << bad;
+  }
+  unsetenv("ENTROPIC_MEMORY_LIMIT_MB");
+}
+
 }  // namespace
 }  // namespace entropic
 
@@ -228,6 +244,7 @@ TEST(Memory, AllocationFailuresAreErrorsAtTheDirective) {
   EXPECT_THROW(reporting_out_of_memory(at, "failing", []() -> int { throw std::logic_error("x"); }),
                std::logic_error);  // anything else passes through
 }
+
 
 }  // namespace
 }  // namespace entropic

@@ -16,8 +16,10 @@ namespace entropic {
 double physical_memory_bytes();
 
 // Nothing when `bytes` fits (in 80% of the physical memory, leaving room for the rest of the
-// process); otherwise "about X GiB, more than this machine's Y GiB allow", for an error that
-// says what needed it.
+// process, or in ENTROPIC_MEMORY_LIMIT_MB megabytes when that is set: a job's share of a
+// cluster node, or the fuzz targets' bound); otherwise "about X GiB, more than this machine's
+// Y GiB allow", for an error that says what needed it. Throws std::runtime_error when
+// ENTROPIC_MEMORY_LIMIT_MB is not a positive number.
 std::optional<std::string> memory_shortfall(double bytes);
 
 // Runs `make`; an allocation that fails in it (std::bad_alloc, or std::length_error from a

@@ -14,6 +14,8 @@
 
 #include "core/file_path.h"
 #include "core/memory.h"
+#include "image/exr_header.h"
+#include "image/image_input.h"
 
 namespace entropic {
 
@@ -69,12 +71,19 @@ uint8_t to_display_8bit(float linear) {
   return uint8_t(std::lround(v * 255));
 }
 
-namespace {
-
 bool is_linear_colorspace(const OIIO::ImageSpec& spec) {
   std::string cs = spec.get_string_attribute("oiio:ColorSpace");
   for (char& ch : cs) ch = char(std::tolower(static_cast<unsigned char>(ch)));
   return cs == "linear" || cs == "scene_linear" || cs == "lin_srgb";
+}
+
+namespace {
+
+// ".exr" for "a/B.EXR": extensions name formats whatever their case.
+std::string lowercase_extension(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  for (char& ch : ext) ch = char(std::tolower(static_cast<unsigned char>(ch)));
+  return ext;
 }
 
 // Integer files are read as 16 bits (OIIO widens 8-bit values exactly: k -> 257 k), so one
@@ -112,9 +121,7 @@ void check_image_writable(const std::string& path) {
 }
 
 double estimated_image_bytes(const std::string& path, int width, int height, int channels) {
-  std::string ext = std::filesystem::path(path).extension().string();
-  for (char& c : ext) c = char(std::tolower((unsigned char)c));
-  return double(width) * height * channels * (ext == ".exr" ? 4 : 1);
+  return double(width) * height * channels * (lowercase_extension(path) == ".exr" ? 4 : 1);
 }
 
 void check_free_space(const std::string& path, double bytes) {
@@ -145,9 +152,34 @@ void warn_non_finite_texels(Image& image, const std::string& path, const FileLoc
          path, count, image.data().size());
 }
 
+std::unique_ptr<OIIO::ImageInput> open_image_input(const std::string& path) {
+  // OpenEXR files through OpenEXR's C core library, which checks every attribute against its
+  // declared size (the C++ reader parses a channel list past its size and allocates from
+  // whatever follows), and attribute sizes checked against the file first, since even the core
+  // library allocates an opaque attribute's claimed size before reading it.
+  static const bool exr_core = OIIO::attribute("openexr:core", 1);
+  (void)exr_core;
+  check_exr_attribute_sizes(path);
+  // The reader the extension names, and only that one, as pbrt-v4 chooses readers. (OpenImageIO's
+  // ImageInput::open offers a file its reader rejects to every other format plugin in turn: a
+  // slow, surprising path whose messages name the last plugin tried.)
+  // Given a format name (here the extension) rather than a file, create() checks nothing more.
+  if (std::filesystem::is_directory(path)) throw_io_error("read", path, "it is a directory");
+  std::string extension = lowercase_extension(path);
+  if (extension.size() < 2)
+    throw_io_error("read", path, "its name has no extension, which chooses the image reader");
+  auto in = OIIO::ImageInput::create(extension.substr(1));
+  if (!in)
+    throw_io_error("read", path,
+                   "no image reader takes the extension '" +
+                       std::filesystem::path(path).extension().string() + "'");
+  OIIO::ImageSpec spec;
+  if (!in->open(path, spec)) throw_io_error("read", path, in->geterror());
+  return in;
+}
+
 Image read_image(const std::string& path) {
-  auto in = OIIO::ImageInput::open(path);
-  if (!in) throw_io_error("read", path, OIIO::geterror());
+  auto in = open_image_input(path);
   const OIIO::ImageSpec& spec = in->spec();
   if (spec.width < 1 || spec.height < 1 || spec.nchannels < 1)
     throw_io_error("read", path, fmt::format("its header gives {}x{} pixels of {} channels",
@@ -186,11 +218,7 @@ Image read_image(const std::string& path) {
 
 namespace {
 
-bool is_exr(const std::filesystem::path& path) {
-  std::string ext = path.extension().string();
-  for (char& ch : ext) ch = char(std::tolower(static_cast<unsigned char>(ch)));
-  return ext == ".exr";
-}
+bool is_exr(const std::filesystem::path& path) { return lowercase_extension(path) == ".exr"; }
 
 // Writes `image` to `path` through OIIO; returns OIIO's error message, empty on success.
 std::string write_with_oiio(const std::string& path, const Image& image, bool exr) {

@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include <filesystem>
+#include <fstream>
 #include <stdexcept>
 
 namespace entropic {
@@ -190,6 +191,45 @@ TEST_F(ImageFiles, UnreadableFileThrows) {
     EXPECT_EQ(std::string(e.what()).rfind("cannot read image '" + path("missing.exr") + "': ", 0),
               0u)
         << e.what();
+  }
+}
+
+// A 4.5-kilobyte OpenEXR file whose fifth attribute claims 1.88 GB (a fuzzing reproducer,
+// shortened): an error naming the attribute, before OpenEXR allocates the claimed size.
+TEST_F(ImageFiles, ExrAttributeLargerThanTheFileIsAnError) {
+  Image im = Image::rgb(4, 4);
+  write_image(path("valid.exr"), im);
+  EXPECT_NO_THROW(read_image(path("valid.exr")));  // every attribute of a real file fits
+  auto le32 = [](uint32_t v) {
+    return std::string{char(v), char(v >> 8), char(v >> 16), char(v >> 24)};
+  };
+  std::string file = le32(20000630) + le32(2) + "compression" + '\0' + "compression" + '\0' +
+                     le32(1) + '\0' + "huge" + '\0' + "opaque" + '\0' + le32(1879048192) +
+                     std::string(100, 'x');
+  std::ofstream(path("huge-attribute.exr"), std::ios::binary) << file;
+  try {
+    read_image(path("huge-attribute.exr"));
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "cannot read image '" + path("huge-attribute.exr") +
+                  "': its OpenEXR attribute 'huge' claims 1879048192 bytes, but only 100 "
+                  "follow in the file");
+  }
+}
+
+// The extension names the reader, and only that reader is tried: a valid PNG named .exr is
+// an OpenEXR error, not read as the PNG it is.
+TEST_F(ImageFiles, OnlyTheReaderTheExtensionNamesIsTried) {
+  Image im = Image::rgb(2, 2);
+  write_image(path("image.png"), im);
+  std::filesystem::copy_file(path("image.png"), path("image.exr"));
+  EXPECT_NO_THROW(read_image(path("image.png")));
+  try {
+    read_image(path("image.exr"));
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("OpenEXR"), std::string::npos) << e.what();
   }
 }
 

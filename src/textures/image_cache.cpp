@@ -1,13 +1,12 @@
 #include "textures/image_cache.h"
 
-#include <OpenImageIO/imageio.h>
-
-#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <map>
 #include <mutex>
 #include <tuple>
+
+#include "image/image_input.h"
 
 namespace entropic {
 
@@ -27,7 +26,7 @@ std::optional<ImageEncoding> parse_image_encoding(const std::string& text) {
 namespace {
 
 // What read_image() did to the file's values: integer files are decoded from sRGB unless
-// their metadata calls them linear (the same test as image.cpp's), and alpha never is.
+// their metadata calls them linear, and alpha never is.
 struct FileDecoding {
   bool integer = false;
   bool srgb_decoded = false;
@@ -35,12 +34,9 @@ struct FileDecoding {
 };
 
 FileDecoding file_decoding(const std::string& path) {
-  auto in = OIIO::ImageInput::open(path);
-  if (!in) return {};
+  auto in = open_image_input(path);  // read_image() has opened it already
   const OIIO::ImageSpec& spec = in->spec();
-  std::string cs = spec.get_string_attribute("oiio:ColorSpace");
-  for (char& ch : cs) ch = char(std::tolower(static_cast<unsigned char>(ch)));
-  bool linear = cs == "linear" || cs == "scene_linear" || cs == "lin_srgb";
+  bool linear = is_linear_colorspace(spec);
   bool integer = !spec.format.is_floating_point();
   return {integer, integer && !linear, spec.alpha_channel};
 }
