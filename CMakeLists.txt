@@ -125,7 +125,7 @@ entropic_module(lights core shapes textures image)
 entropic_module(cameras core)
 entropic_module(film core image filters)
 entropic_module(scene core shapes materials lights cameras samplers filters film embree)
-entropic_module(integrators core scene criteria)
+entropic_module(integrators core scene criteria Imath::Imath)
 entropic_module(radiosity core scene integrators image cameras criteria)
 entropic_module(builder core parser mgf scene integrators radiosity textures criteria)
 entropic_module(regress core parser builder image tomlplusplus::tomlplusplus

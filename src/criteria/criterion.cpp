@@ -7,7 +7,8 @@ namespace entropic {
 
 NodeInfo node_info(const NodeSummary& summary, int level) {
   if (level < 1) throw std::invalid_argument("node_info: the level of a pixel is 1");
-  return {summary.mean_color() / std::pow(4.0f, float(level - 1))};
+  // 4^(level - 1) exactly, without pow() at every evaluation.
+  return {summary.mean_color() / std::ldexp(1.0f, 2 * (level - 1))};
 }
 
 float Criterion::evaluate(const NodeSummary& summary, const NodeInfo& node) const {

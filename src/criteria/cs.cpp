@@ -7,7 +7,8 @@
 namespace entropic {
 
 namespace {
-const DivergenceRegistrar kRegistrar("cs", "CS", "chi-square", chi_square_divergence_uniform);
+const DivergenceRegistrar kRegistrar("cs", "CS", "chi-square", chi_square_divergence_uniform,
+                                     kLuminanceMoments);
 }  // namespace
 
 }  // namespace entropic

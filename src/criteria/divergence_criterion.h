@@ -7,6 +7,7 @@
 // All-zero samples leave p undefined; mean(Y) = 0, so they stop.
 #pragma once
 
+#include "criteria/node_summary.h"
 #include "criteria/value_stats.h"
 
 namespace entropic {
@@ -15,9 +16,11 @@ using UniformDivergence = double (*)(const ValueStats&);
 
 // Registers the plain and square-root criteria of one divergence, as `name` and
 // `name`-sqrt, with the thesis' names `thesis_name` and `thesis_name`1/2 as aliases.
+// `reads`: the luminance statistics the divergence needs (kLuminanceStats or, for one that
+// reads only the moments, kLuminanceMoments).
 struct DivergenceRegistrar {
   DivergenceRegistrar(const char* name, const char* thesis_name, const char* title,
-                      UniformDivergence divergence);
+                      UniformDivergence divergence, Quantities reads);
 };
 
 }  // namespace entropic

@@ -7,7 +7,8 @@
 namespace entropic {
 
 namespace {
-const DivergenceRegistrar kRegistrar("hl", "HL", "Hellinger", hellinger_divergence_uniform);
+const DivergenceRegistrar kRegistrar("hl", "HL", "Hellinger", hellinger_divergence_uniform,
+                                     kLuminanceStats);
 }  // namespace
 
 }  // namespace entropic

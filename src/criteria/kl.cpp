@@ -7,7 +7,8 @@
 namespace entropic {
 
 namespace {
-const DivergenceRegistrar kRegistrar("kl", "KL", "Kullback-Leibler", kl_divergence_uniform);
+const DivergenceRegistrar kRegistrar("kl", "KL", "Kullback-Leibler", kl_divergence_uniform,
+                                     kLuminanceStats);
 }  // namespace
 
 }  // namespace entropic

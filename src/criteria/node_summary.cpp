@@ -35,7 +35,10 @@ bool NodeSummary::add(const CriterionSample& s) {
   }
   if (quantities_ & kChannelStats)
     for (int c = 0; c < 3; ++c) channels_[c].add(s.color[c]);
-  if (quantities_ & kLuminanceStats) luminance_.add(s.color.luminance());
+  if (quantities_ & kLuminanceStats)
+    luminance_.add(s.color.luminance());
+  else if (quantities_ & kLuminanceMoments)
+    luminance_.add_moments(s.color.luminance());
   if (quantities_ & kGeometryStats) geometry_.add(s.missed() ? 0.0f : s.geometry);
   if (quantities_ & kDepthRange) {
     if (s.missed()) {

@@ -33,10 +33,17 @@ enum Quantities : unsigned {
   kGeometryStats = 1u << 2,   // ValueStats of g(s)
   kDepthRange = 1u << 3,      // DepthRange of the first hits
   kHalfMean = 1u << 4,        // the mean colour of every second sample (the 2nd, 4th, ...)
-  kAllQuantities = 31u,
+  // The luminance's count, sum, sum of squares, min and max only (its ValueStats' sums of
+  // x log2 x and of sqrt x stay 0): a logarithm and a square root less per sample for what
+  // reads no more (chi-square, the display preset's robust mean). kLuminanceStats covers it.
+  kLuminanceMoments = 1u << 5,
+  kAllQuantities = 63u,
 };
 constexpr Quantities operator|(Quantities a, Quantities b) { return Quantities(unsigned(a) | b); }
-constexpr bool covers(Quantities have, Quantities need) { return (have & need) == need; }
+constexpr bool covers(Quantities have, Quantities need) {
+  if (have & kLuminanceStats) have = have | kLuminanceMoments;
+  return (have & need) == need;
+}
 
 // First-hit distances of the samples that hit something, and the count of those that missed.
 struct DepthRange {
@@ -66,7 +73,7 @@ class NodeSummary {
 
   // Valid only for the quantities requested at construction.
   const std::array<ValueStats, 3>& channels() const { return channels_; }
-  const ValueStats& luminance() const { return luminance_; }
+  const ValueStats& luminance() const { return luminance_; }  // also with kLuminanceMoments
   const ValueStats& geometry() const { return geometry_; }
   const DepthRange& depth() const { return depth_; }
 

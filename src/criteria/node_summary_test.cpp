@@ -31,6 +31,30 @@ TEST(NodeSummary, DropsAndCountsUnusableRadiance) {
   EXPECT_NEAR(s.luminance().mean(), 2, 1e-6);
 }
 
+// Luminance moments: the same count, sums of values and squares, min and max as the full
+// statistics (luminances 1, 2 and 6: sum 9, squares 41), without the log and root sums; the
+// full statistics cover them, not the other way round, and cs-sqrt reads only them.
+TEST(NodeSummary, LuminanceMomentsAreThoseOfTheFullStatistics) {
+  NodeSummary moments(kLuminanceMoments), full(kLuminanceStats);
+  for (float y : {1.0f, 2.0f, 6.0f}) {
+    moments.add(hit(RGB(y)));
+    full.add(hit(RGB(y)));
+  }
+  const ValueStats& m = moments.luminance();
+  EXPECT_EQ(m.count, 3);
+  EXPECT_NEAR(m.sum, 9, 1e-5);
+  EXPECT_NEAR(m.sum_squares, 41, 1e-4);
+  EXPECT_EQ(m.min, full.luminance().min);
+  EXPECT_EQ(m.max, full.luminance().max);
+  EXPECT_EQ(m.sum_sqrt, 0);
+  EXPECT_GT(full.luminance().sum_sqrt, 0);
+  EXPECT_TRUE(covers(kLuminanceStats, kLuminanceMoments));
+  EXPECT_FALSE(covers(kLuminanceMoments, kLuminanceStats));
+  auto cs = testing::make_criterion("cs-sqrt");
+  EXPECT_EQ(cs->quantities(), kLuminanceMoments);
+  EXPECT_EQ(cs->evaluate(moments, node_info(moments, 1)), cs->evaluate(full, node_info(full, 1)));
+}
+
 TEST(NodeSummary, GeometryAndDepthAreCheckedOnlyWhenRead) {
   CriterionSample bad_geometry = hit(RGB(1), kNaN);
   CriterionSample negative_depth = hit(RGB(1), 1, -2);

@@ -6,11 +6,15 @@
 namespace entropic {
 
 void ValueStats::add(double x) {
+  add_moments(x);
+  if (x > 0) sum_x_log2_x += x * std::log2(x);
+  sum_sqrt += std::sqrt(x);
+}
+
+void ValueStats::add_moments(double x) {
   ++count;
   sum += x;
   sum_squares += x * x;
-  if (x > 0) sum_x_log2_x += x * std::log2(x);
-  sum_sqrt += std::sqrt(x);
   min = std::min(min, float(x));
   max = std::max(max, float(x));
 }

@@ -25,6 +25,8 @@ struct ValueStats {
 
   // `x` must be finite and >= 0 (NodeSummary rejects other samples before they get here).
   void add(double x);
+  // Only count, sum, sum_squares, min and max (NodeSummary's kLuminanceMoments).
+  void add_moments(double x);
   void merge(const ValueStats& other);
 
   double mean() const { return count > 0 ? sum / count : 0.0; }

@@ -13,6 +13,8 @@
 #include "criteria/entropy.h"
 #include "integrators/display_priority.h"
 #include "integrators/sample_budget.h"
+#include "integrators/tree_sample.h"
+#include "integrators/grid_max.h"
 #include "scene/scene.h"
 
 namespace entropic {
@@ -41,7 +43,8 @@ struct Worker {
   double criterion_seconds = 0;
   double pixel_seconds = 0;
   unsigned evaluations = 0;
-  std::vector<int> reused;  // tree: the parent's samples inside the child being filled
+  std::vector<float> weights;  // tree: the film-filter weights of the pixel being finished
+  GridMax rank;              // display: the priorities of the tile being refined
 };
 
 struct PixelState {
@@ -51,33 +54,32 @@ struct PixelState {
   float value = 0;  // the criterion's value after the last samples
 };
 
-// A leaf of a pixel's entropy quadtree, in integer cells of a (2^max_depth)^2 grid.
+// A leaf of a pixel's entropy quadtree, in integer cells of a (2^max_depth)^2 grid. Its
+// node_samples samples are those of the pixel's samples whose cells lie in it.
 struct TreeLeaf {
-  int x, y, size;  // cells
-  int level;       // 1 = the pixel
-  int first;       // its node_samples sample indices start at PixelTree::index[first]
+  int x, y;   // cells
+  int level;  // 1 = the pixel
   float value;
 };
 
-// A sample's cell in the pixel's grid of 2^maxdepth x 2^maxdepth (maxdepth <= 8): bytes,
-// since a tree keeps every sample of its pixel.
-struct Cell {
-  uint8_t x, y;
+// Samples [first, the next run's first) were traced for the quadrants of a node at `level`:
+// with a sample's cell this gives its quadrant, where its film-filter weight is traced again.
+struct TracedRun {
+  int first, level;
+};
+
+// The first-hit values of a sample, kept only for a criterion that reads them (ec and pv
+// with delta < 1).
+struct TreeHit {
+  float geometry, depth;
 };
 
 struct PixelTree {
-  std::vector<CriterionSample> samples;
-  std::vector<float> weights;  // the film filter's weight of each sample
-  std::vector<Cell> cells;  // the grid cell of each sample, for quadrant membership
-  std::vector<int> index;
+  std::vector<TreeSample> samples;  // by sample index
+  std::vector<TreeHit> hits;        // by sample index, or empty
+  std::vector<TracedRun> runs;
   std::vector<TreeLeaf> leaves;
-  void clear() {
-    samples.clear();
-    weights.clear();
-    cells.clear();
-    index.clear();
-    leaves.clear();
-  }
+  NodeSummary all{kNoQuantities};  // with maps: every sample, at full precision
 };
 
 class AdaptiveRenderer {
@@ -97,9 +99,9 @@ class AdaptiveRenderer {
         dilate_(s.preset == AdaptivePreset::Cycles && s.scheme == AdaptiveScheme::Batch),
         quantities_(s.criterion->quantities() |
                     (maps_ ? kChannelStats | kGeometryStats : kNoQuantities) |
-                    (display_ ? kLuminanceStats : kNoQuantities)),
+                    (display_ ? kLuminanceMoments : kNoQuantities)),
         reads_first_hit_(quantities_ & (kGeometryStats | kDepthRange)),
-        workers_([&] { return Worker{s.base->clone(), ScratchBuffer(), {}, 0, 0, 0, 0, {}}; }),
+        workers_([&] { return Worker{s.base->clone(), ScratchBuffer(), {}, 0, 0, 0, 0, {}, GridMax()}; }),
         progress_(budget(), "render", options.quiet, options.progress) {}
 
   RenderStats run();
@@ -155,9 +157,12 @@ class AdaptiveRenderer {
   void run_supersample();
   void run_tree();         // threshold: each pixel's tree on its own
   void run_tree_budget();  // targetspp: the image's leaves in one priority order
-  // Fills a new node with N_s^r samples, `reused` of them from its parent, and evaluates it.
-  void fill_node(Worker& w, Point2i pixel, PixelTree& tree, TreeLeaf& leaf,
-                 const int* reused, int reused_count);
+  int node_size(int level) const { return (1 << s_.max_depth) >> (level - 1); }  // cells
+  // Fills a new node with N_s^r samples (those of its parent inside it count) and
+  // evaluates it.
+  void fill_node(Worker& w, Point2i pixel, PixelTree& tree, TreeLeaf& leaf);
+  // Sample k of the tree as the criteria see it.
+  CriterionSample tree_sample(const PixelTree& tree, size_t k) const;
   void plant_tree(Worker& w, Point2i pixel, PixelTree& tree);  // the root leaf only
   // Splits leaf `l` into its quadrants: the first child replaces it, the others are appended.
   void split_leaf(Worker& w, Point2i pixel, PixelTree& tree, size_t l);
@@ -376,24 +381,26 @@ void AdaptiveRenderer::refine_tile(Worker& w, const Tile& t, long long share,
                                    std::vector<float>& values) {
   const bool budgeted = s_.target_spp > 0;
   // The tile's ranking values, row by row, -1 for a pixel that may not get more samples
-  // (at maxspp, or below the threshold): a scan of them finds the next pixel to refine.
+  // (at maxspp, or below the threshold), kept by rows (a scan of all 256 per batch was 3%
+  // of a render).
   const int tw = t.x1 - t.x0;
-  std::vector<float> rank(size_t(tw * (t.y1 - t.y0)));
+  GridMax& rank = w.rank;
+  rank.reset(tw, t.y1 - t.y0);
   auto update = [&](int x, int y) {
     const int i = y * width_ + x;
     const PixelState& st = states_[size_t(i)];
     float& v = values[size_t(i)];
     v = priority_->priority(i, st.spp);
     const bool open = st.spp < s_.max_spp && (budgeted || v >= s_.epsilon);
-    rank[size_t((y - t.y0) * tw + x - t.x0)] = open ? v : -1;
+    rank.set(x - t.x0, y - t.y0, open ? v : -1);
   };
   for (int y = t.y0; y < t.y1; ++y)
     for (int x = t.x0; x < t.x1; ++x) update(x, y);
   while (!budgeted || share > 0) {
     // The highest priority, the first in raster order among equals.
-    const auto best = std::max_element(rank.begin(), rank.end());
-    if (*best < 0) break;
-    const int k = int(best - rank.begin());
+    const GridMax::Best best = rank.best();
+    if (best.value < 0) break;
+    const int k = best.index;
     const int x = t.x0 + k % tw, y = t.y0 + k / tw, i = y * width_ + x;
     int n = std::min(s_.batch_samples, s_.max_spp - states_[size_t(i)].spp);
     if (budgeted) n = int(std::min<long long>(n, share));
@@ -470,65 +477,74 @@ void AdaptiveRenderer::finish_summaries(F contrast) {
 
 // ---- tree --------------------------------------------------------------------------------
 
-void AdaptiveRenderer::fill_node(Worker& w, Point2i pixel, PixelTree& tree, TreeLeaf& leaf,
-                                 const int* reused, int reused_count) {
-  // N_s^r / 4 samples in each quadrant: the reused ones count, new ones fill the rest.
-  const int per_quadrant = s_.node_samples / 4, half = leaf.size / 2;
+// Whether the sample's cell lies in the node of `size` cells at (nx, ny).
+bool in_node(const TreeSample& s, int nx, int ny, int size) {
+  return s.cell_x >= nx && s.cell_x < nx + size && s.cell_y >= ny && s.cell_y < ny + size;
+}
+
+CriterionSample AdaptiveRenderer::tree_sample(const PixelTree& tree, size_t k) const {
+  CriterionSample cs;
+  cs.color = tree.samples[k].color();
+  if (!tree.hits.empty()) cs.geometry = tree.hits[k].geometry, cs.depth = tree.hits[k].depth;
+  return cs;
+}
+
+void AdaptiveRenderer::fill_node(Worker& w, Point2i pixel, PixelTree& tree, TreeLeaf& leaf) {
+  // N_s^r / 4 samples in each quadrant: the parent's samples there count, new ones fill the
+  // rest. A scan of the pixel's samples (at most maxspp cells of two bytes) finds them: an
+  // index list per node cost more memory than the samples.
+  const int per_quadrant = s_.node_samples / 4, size = node_size(leaf.level), half = size / 2;
   const float grid = float(1 << s_.max_depth);
-  leaf.first = int(tree.index.size());
-  tree.index.insert(tree.index.end(), reused, reused + reused_count);
+  int have[4] = {0, 0, 0, 0};
+  for (const TreeSample& t : tree.samples)
+    if (in_node(t, leaf.x, leaf.y, size))
+      ++have[(t.cell_x >= leaf.x + half) + 2 * (t.cell_y >= leaf.y + half)];
+  const int first = int(tree.samples.size());
   Sampler& sampler = *w.sampler;
-  int traced = 0;
+  const bool keep_hits = s_.criterion->quantities() & (kGeometryStats | kDepthRange);
   for (int q = 0; q < 4; ++q) {
     const int qx = leaf.x + (q & 1) * half, qy = leaf.y + (q >> 1) * half;
-    int have = 0;
-    for (int k = 0; k < reused_count; ++k) {
-      Cell c = tree.cells[size_t(reused[k])];
-      have += c.x >= qx && c.x < qx + half && c.y >= qy && c.y < qy + half;
-    }
-    for (int k = have; k < per_quadrant; ++k, ++traced) {
-      const int index = int(tree.samples.size());
-      sampler.start_pixel_sample(pixel, index);
+    for (int k = have[q]; k < per_quadrant; ++k) {
+      sampler.start_pixel_sample(pixel, int(tree.samples.size()));
       Point2 u = sampler.get_pixel_2d();
       Point2 p(qx + u.x * half, qy + u.y * half);  // in cells
       // The tree divides the film filter's sample domain: its quadrants are parts of the
       // filter's footprint of equal filter mass (for the box filter, of the pixel's area).
       FilterSample fs = film_.filter().sample(Point2(p.x / grid, p.y / grid));
-      tree.samples.push_back(shade(w, Point2(pixel.x + 0.5f + fs.p.x, pixel.y + 0.5f + fs.p.y)));
-      tree.weights.push_back(fs.weight);
-      tree.cells.push_back({uint8_t(std::min(int(p.x), qx + half - 1)),
-                            uint8_t(std::min(int(p.y), qy + half - 1))});
-      tree.index.push_back(index);
+      const CriterionSample cs =
+          shade(w, Point2(pixel.x + 0.5f + fs.p.x, pixel.y + 0.5f + fs.p.y));
+      tree.samples.push_back(TreeSample::of(cs.color, std::min(int(p.x), qx + half - 1),
+                                            std::min(int(p.y), qy + half - 1)));
+      if (keep_hits) tree.hits.push_back({cs.geometry, cs.depth});
+      if (maps_) tree.all.add(cs);
     }
   }
+  const int traced = int(tree.samples.size()) - first;
+  if (traced > 0) tree.runs.push_back({first, leaf.level});
   NodeSummary summary(s_.criterion->quantities());
-  for (int k = 0; k < s_.node_samples; ++k)
-    summary.add(tree.samples[size_t(tree.index[size_t(leaf.first + k)])]);
+  for (size_t k = 0; k < tree.samples.size(); ++k)
+    if (in_node(tree.samples[k], leaf.x, leaf.y, size)) summary.add(tree_sample(tree, k));
   leaf.value = evaluate(w, summary, leaf.level);
   progress_.update(traced);
 }
 
 void AdaptiveRenderer::plant_tree(Worker& w, Point2i pixel, PixelTree& tree) {
-  tree.clear();
-  TreeLeaf root{0, 0, 1 << s_.max_depth, 1, 0, 0};
-  fill_node(w, pixel, tree, root, nullptr, 0);
+  tree.samples.clear();
+  tree.hits.clear();
+  tree.runs.clear();
+  tree.leaves.clear();
+  tree.all = NodeSummary(maps_ ? quantities_ : kNoQuantities);
+  TreeLeaf root{0, 0, 1, 0};
+  fill_node(w, pixel, tree, root);
   tree.leaves.push_back(root);
 }
 
 void AdaptiveRenderer::split_leaf(Worker& w, Point2i pixel, PixelTree& tree, size_t l) {
   const TreeLeaf parent = tree.leaves[l];
-  const int half = parent.size / 2;
+  const int half = node_size(parent.level) / 2;
   for (int q = 0; q < 4; ++q) {
-    TreeLeaf child{parent.x + (q & 1) * half, parent.y + (q >> 1) * half, half,
-                   parent.level + 1, 0, 0};
-    w.reused.clear();
-    for (int k = 0; k < s_.node_samples; ++k) {
-      int idx = tree.index[size_t(parent.first + k)];
-      Cell c = tree.cells[size_t(idx)];
-      if (c.x >= child.x && c.x < child.x + half && c.y >= child.y && c.y < child.y + half)
-        w.reused.push_back(idx);
-    }
-    fill_node(w, pixel, tree, child, w.reused.data(), int(w.reused.size()));
+    TreeLeaf child{parent.x + (q & 1) * half, parent.y + (q >> 1) * half, parent.level + 1, 0};
+    fill_node(w, pixel, tree, child);
     if (q == 0)
       tree.leaves[l] = child;
     else
@@ -550,6 +566,25 @@ void AdaptiveRenderer::grow_tree(Worker& w, Point2i pixel, PixelTree& tree) {
 }
 
 void AdaptiveRenderer::finish_tree(Worker& w, int i, const PixelTree& tree) {
+  const Point2i pixel = pixel_of(i);
+  const int n = int(tree.samples.size());
+  // The film-filter weights, traced again: the sampler gives sample k the same offset u in
+  // its quadrant as when it was traced (fill_node), the run its quadrant's size.
+  std::vector<float>& weights = w.weights;
+  weights.resize(size_t(n));
+  Sampler& sampler = *w.sampler;
+  const float grid = float(1 << s_.max_depth);
+  size_t run = 0;
+  for (int k = 0; k < n; ++k) {
+    while (run + 1 < tree.runs.size() && tree.runs[run + 1].first <= k) ++run;
+    const int half = node_size(tree.runs[run].level) / 2;
+    const TreeSample& t = tree.samples[size_t(k)];
+    const int qx = t.cell_x - t.cell_x % half, qy = t.cell_y - t.cell_y % half;
+    sampler.start_pixel_sample(pixel, k);
+    Point2 u = sampler.get_pixel_2d();
+    Point2 p(qx + u.x * half, qy + u.y * half);
+    weights[size_t(k)] = film_.filter().sample(Point2(p.x / grid, p.y / grid)).weight;
+  }
   // Eq. 4.24 over the filter's sample domain: a leaf is the mean of its (equal-measure strata)
   // samples; a node the mean of its children, so the pixel is the measure-weighted sum of its
   // leaves, of the filter-weighted colours over that of the weights (the film's own ratio;
@@ -558,21 +593,20 @@ void AdaptiveRenderer::finish_tree(Worker& w, int i, const PixelTree& tree) {
   double weight_sum = 0;
   for (const TreeLeaf& leaf : tree.leaves) {
     const float measure = 1.0f / float(1 << (2 * (leaf.level - 1)));
-    for (int k = 0; k < s_.node_samples; ++k) {
-      const size_t j = size_t(tree.index[size_t(leaf.first + k)]);
-      sum += film_.clamp_sample(film_value(tree.samples[j])) * (tree.weights[j] * measure);
-      weight_sum += double(tree.weights[j]) * measure;
+    const int size = node_size(leaf.level);
+    for (int k = 0; k < n; ++k) {
+      const TreeSample& t = tree.samples[size_t(k)];
+      if (!in_node(t, leaf.x, leaf.y, size)) continue;
+      const RGB c = t.color();
+      const RGB film = is_valid_radiance(c) ? c : RGB(0);
+      sum += film_.clamp_sample(film) * (weights[size_t(k)] * measure);
+      weight_sum += double(weights[size_t(k)]) * measure;
     }
   }
   const RGB value = weight_sum != 0 ? sum / float(weight_sum) : RGB(0);
-  const Point2i pixel = pixel_of(i);
-  const int spp = int(tree.samples.size());
-  film_.set_pixel(pixel, value, spp);
-  spp_[size_t(i)] = spp;
-  if (!maps_) return;
-  NodeSummary all_samples(quantities_);
-  for (const CriterionSample& cs : tree.samples) all_samples.add(cs);
-  write_maps(pixel, all_samples, spp, evaluate(w, all_samples, 1));
+  film_.set_pixel(pixel, value, n);
+  spp_[size_t(i)] = n;
+  if (maps_) write_maps(pixel, tree.all, n, evaluate(w, tree.all, 1));
 }
 
 void AdaptiveRenderer::run_tree() {

@@ -1,6 +1,7 @@
 // The adaptive image loops on a scene without geometry: an integrator whose radiance is a
 // vertical edge (bright right of x = 0.05 in the orthographic camera's screen window [-1, 1]),
 // so that column 8 of a 16-pixel-wide image straddles it and every other pixel is flat.
+#include <Imath/half.h>
 #include <gtest/gtest.h>
 #include <tbb/task_arena.h>
 
@@ -257,8 +258,9 @@ TEST(AdaptiveRender, TreeSamplesAreNodeSamplesTimesLeaves) {
       else EXPECT_EQ(n, 8);
       EXPECT_EQ(scene.film->pixel_rgb({x, y}).g, two.film->pixel_rgb({x, y}).g);
     }
-  // A flat pixel's tree estimate is its colour.
-  EXPECT_FLOAT_EQ(scene.film->pixel_rgb({0, 0}).r, 0.1f);
+  // A flat pixel's tree estimate is its colour as the tree keeps it (integrators/tree_sample.h:
+  // a half, 0.1 to 11 significant bits).
+  EXPECT_FLOAT_EQ(scene.film->pixel_rgb({0, 0}).r, float(Imath::half(0.1f)));
   // The edge pixel's estimate lies between the two sides.
   RGB edge = scene.film->pixel_rgb({kEdgeColumn, 5});
   EXPECT_GT(edge.r, 0.1f);

@@ -20,6 +20,15 @@ constexpr double kOwnWeight = 0.125;
 // left thesis-rt as it was; 0.03 lowered the office's linear MSE by 31% for +1.6% RMSEa.
 constexpr double kLinearWeight = 0.01;
 
+// n^p for the criteria's count powers without pow() at every batch (1, 1/2 and 0 are all
+// that the criteria declare; others still work).
+double count_factor(int n, float p) {
+  if (p == 1) return n;
+  if (p == 0.5f) return std::sqrt(double(n));
+  if (p == 0) return 1;
+  return std::pow(double(n), double(p));
+}
+
 }  // namespace
 
 double robust_mean(const ValueStats& v) {
@@ -45,7 +54,7 @@ DisplayPriority::DisplayPriority(int width, int height, float exposure, float co
 void DisplayPriority::record(int i, float criterion_value, int n, const ValueStats& luminance) {
   const double slope = display_slope(float(robust_mean(luminance)), exposure_);
   const double spread = std::sqrt(slope * slope + kLinearWeight) * criterion_value *
-                        std::pow(double(n), double(count_power_));
+                        count_factor(n, count_power_);
   const float squared = float(spread * spread);
   if (!pooled_.empty()) {
     // Its neighbours in the same tile see the change; those in other tiles keep the frozen one.

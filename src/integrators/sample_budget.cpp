@@ -49,21 +49,24 @@ std::vector<int> proportional_shares(const std::vector<double>& weights, long lo
 std::vector<double> equal_priority_counts(const std::vector<float>& spread,
                                           const std::vector<int>& have, int max_spp,
                                           long long total) {
+  std::vector<double> low(spread.size());
+  for (size_t i = 0; i < spread.size(); ++i) low[i] = double(std::min(have[i], max_spp));
   auto counts_at = [&](double lambda, std::vector<double>* out) {
+    const double inverse = 1 / lambda;
     double sum = 0;
     for (size_t i = 0; i < spread.size(); ++i) {
-      const double low = double(std::min(have[i], max_spp));
-      const double n = std::clamp(double(spread[i]) / lambda, low, double(max_spp));
+      const double n = std::clamp(double(spread[i]) * inverse, low[i], double(max_spp));
       sum += n;
       if (out) (*out)[i] = n;
     }
     return sum;
   };
   // The sum falls as lambda grows; bisect on log lambda between a level where every pixel
-  // with a spread is at max_spp and one where every pixel keeps what it has.
+  // with a spread is at max_spp and one where every pixel keeps what it has, until lambda is
+  // known to 1e-9 of itself (each count then to 1e-9 of it: far below one sample).
   const float largest = spread.empty() ? 0 : *std::max_element(spread.begin(), spread.end());
   double lo = std::log(1e-30), hi = std::log(std::max(double(largest), 1e-30)) + 1;
-  for (int step = 0; step < 64; ++step) {  // from 1e-30 to the largest spread: 2^-64 of it
+  while (hi - lo > 1e-9) {
     const double mid = 0.5 * (lo + hi);
     (counts_at(std::exp(mid), nullptr) > double(total) ? lo : hi) = mid;
   }
