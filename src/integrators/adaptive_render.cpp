@@ -141,7 +141,10 @@ class AdaptiveRenderer {
   void first_pass();
   template <typename F>
   void finish_summaries(F contrast);
-  void run_batch();  // thesis and cycles presets: synchronous rounds over the whole image
+  // The thesis and cycles presets: synchronous rounds over the whole image, but for the
+  // thesis preset under a threshold, where every pixel is refined on its own.
+  void run_batch();
+  void run_batch_threshold();
   // The display preset: tiles of kTileSize^2 pixels refined on their own, in parallel.
   struct Tile {
     int x0, y0, x1, y1;  // pixel indices in the image, x1 and y1 excluded
@@ -260,7 +263,21 @@ struct HigherValue {
   }
 };
 
+void AdaptiveRenderer::run_batch_threshold() {
+  // Each pixel asks on its own samples alone: no rounds, each pixel refined to the end on one
+  // thread (its samples are those the rounds gave it, so the image is the same).
+  states_.assign(size_t(pixel_count_), PixelState(quantities_));
+  parallel(all_pixels(), [&](Worker& w, int i) {
+    const PixelState& st = states_[size_t(i)];
+    add_samples(w, i, s_.initial_samples);
+    while (st.value >= s_.epsilon && st.spp < s_.max_spp)
+      add_samples(w, i, std::min(s_.batch_samples, s_.max_spp - st.spp));
+  });
+  finish_summaries([&](int i) { return states_[size_t(i)].value; });
+}
+
 void AdaptiveRenderer::run_batch() {
+  if (!(s_.target_spp > 0) && !dilate_) return run_batch_threshold();
   first_pass();
   long long spent = (long long)pixel_count_ * s_.initial_samples;
   const long long total = budget();

@@ -77,7 +77,10 @@ constexpr Choice<AdaptiveScheme> kSchemes[] = {{"batch", AdaptiveScheme::Batch},
 constexpr Choice<AdaptivePreset> kPresets[] = {{"display", AdaptivePreset::Display},
                                                {"thesis", AdaptivePreset::Thesis},
                                                {"cycles", AdaptivePreset::Cycles}};
-constexpr const char* kBases[] = {"sobol", "stratified", "halton", "independent"};
+// zsobol keeps a pixel's first 4^k samples an aligned block of the (0,2)-sequence in every
+// dimension (its digit shuffles permute within blocks); paddedsobol, whose prefixes are
+// random subsets of its net, is left out as stratified is not offered to users by default.
+constexpr const char* kBases[] = {"sobol", "zsobol", "stratified", "halton", "independent"};
 
 // The display preset's threshold on its priority (display sigma / n): a pixel whose displayed
 // samples spread by sigma = 0.05 stops at 100 samples.
@@ -192,7 +195,7 @@ const Registrar kRegistrar(
          {"scheme", "string", "batch",
           "batch (ch. 6), tree (entropy quadtree, sec. 4.4) or supersample (sec. 4.3)"},
          {"base", "string", "sobol",
-          "sampler of the sample values: sobol, stratified, halton or independent"},
+          "sampler of the sample values: sobol, zsobol, stratified, halton or independent"},
          {"initialsamples", "integer", "",
           "batch, supersample: first samples of every pixel, 8; display, cycles batch: the "
           "power of two nearest targetspp / 4 in [8, 64] (16 without a target)"},

@@ -18,13 +18,17 @@ inline constexpr std::array<RandomizationName, 4> kSobol02Randomizations{{
     {"none", Randomization::None},
 }};
 
-// Coordinate `dimension` (0 or 1) of point `index` of the (0,2)-sequence, randomised.
+// Coordinate `dimension` (0 or 1) of point `index` of the (0,2)-sequence, randomised. The
+// products go through the byte tables (eight lookups instead of one per set index bit; the
+// bit-reversed ones for fast Owen, which starts from the reversed bits).
 inline float sobol_02_sample(int dimension, uint64_t index, Randomization randomization,
                              uint32_t seed) {
-  uint32_t v = sobol_bits(index, sobol_matrices() + size_t(dimension) * kSobolMatrixColumns);
+  const size_t table = size_t(dimension) * 8 * 256;
+  if (randomization == Randomization::FastOwen)
+    return fixed_point_to_float(fast_owen_scramble_reversed(
+        sobol_bits_tabulated(index, sobol_reversed_byte_tables() + table), seed));
+  uint32_t v = sobol_bits_tabulated(index, sobol_byte_tables() + table);
   switch (randomization) {
-    case Randomization::FastOwen:
-      return fixed_point_to_float(fast_owen_scramble(v, seed));
     case Randomization::Owen:
       return fixed_point_to_float(owen_scramble(v, seed));
     case Randomization::PermuteDigits:  // in base 2 a digit permutation is a bit flip

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <array>
 #include <bit>
+#include <vector>
 
 #include "core/rng.h"
 #include "samplers/sampler.h"
@@ -60,7 +61,9 @@ class ZSobolSampler final : public Sampler {
   int samples_per_pixel() const override { return spp_; }
 
   void start_pixel_sample(Point2i pixel, int index, int dim) override {
-    morton_index_ = (morton_2d(uint32_t(pixel.x), uint32_t(pixel.y)) << log2_spp_) | uint64_t(index);
+    const uint64_t pixel_index = morton_2d(uint32_t(pixel.x), uint32_t(pixel.y));
+    if (pixel_index != cached_pixel_) cached_pixel_ = pixel_index, ++pixel_stamp_;
+    morton_index_ = (pixel_index << log2_spp_) | uint64_t(index);
     dimension_ = dim;
   }
 
@@ -84,20 +87,40 @@ class ZSobolSampler final : public Sampler {
  private:
   // The Morton index with each base-4 digit permuted by a hash of the digits above it and the
   // dimension; with an odd log2(spp) the lowest digit is binary and gets a random flip.
-  uint64_t sample_index() const {
+  // The digits above the sample index's bits depend only on the pixel and the dimension, so
+  // they are permuted once per pixel and dimension (a pixel's samples are traced together);
+  // only the digits of the sample index are permuted at every sample.
+  uint64_t sample_index() {
     bool binary_last = log2_spp_ & 1;
     int last = binary_last ? 1 : 0;
+    const int first_pixel_digit = (log2_spp_ + last) / 2;  // its shift is log2_spp_
+    if (size_t(dimension_) >= pixel_digits_.size()) {
+      pixel_digits_.resize(size_t(dimension_) + 1, 0);
+      pixel_digits_stamp_.resize(size_t(dimension_) + 1, ~0u);
+    }
+    uint64_t& high = pixel_digits_[size_t(dimension_)];
+    if (pixel_digits_stamp_[size_t(dimension_)] != pixel_stamp_) {
+      high = permuted_digits(base4_digits_ - 1, first_pixel_digit, last);
+      pixel_digits_stamp_[size_t(dimension_)] = pixel_stamp_;
+    }
+    uint64_t index = high | permuted_digits(first_pixel_digit - 1, last, last);
+    if (binary_last) {
+      uint64_t flip = mix_bits((morton_index_ >> 1) ^ (0x55555555ull * uint64_t(dimension_))) & 1;
+      index |= (morton_index_ & 1) ^ flip;
+    }
+    return index;
+  }
+
+  // Base-4 digits from..to (downwards) of the Morton index, each permuted by a hash of the
+  // digits above it and the dimension, in place.
+  uint64_t permuted_digits(int from, int to, int last) const {
     uint64_t index = 0;
-    for (int i = base4_digits_ - 1; i >= last; --i) {
+    for (int i = from; i >= to; --i) {
       int shift = 2 * i - last;
       uint64_t digit = (morton_index_ >> shift) & 3;
       uint64_t higher = morton_index_ >> (shift + 2);
       int p = int((mix_bits(higher ^ (0x55555555ull * uint64_t(dimension_))) >> 24) % 24);
       index |= uint64_t((*permutations_)[size_t(p)][digit]) << shift;
-    }
-    if (binary_last) {
-      uint64_t flip = mix_bits((morton_index_ >> 1) ^ (0x55555555ull * uint64_t(dimension_))) & 1;
-      index |= (morton_index_ & 1) ^ flip;
     }
     return index;
   }
@@ -109,6 +132,12 @@ class ZSobolSampler final : public Sampler {
   const DigitPermutations* permutations_;
   uint64_t morton_index_ = 0;
   int dimension_ = 0;
+  // Per dimension: the permuted digits above the sample index's, valid for the pixel whose
+  // stamp they carry (the stamp changes with the pixel).
+  uint64_t cached_pixel_ = ~0ull;
+  uint32_t pixel_stamp_ = 0;
+  std::vector<uint64_t> pixel_digits_;
+  std::vector<uint32_t> pixel_digits_stamp_;
 };
 
 const Registrar kRegistrar(
