@@ -3,8 +3,9 @@
 # reference: scenes/thesis-rt (256x256, after thesis tables 4.2 and 6.3), the Cornell box
 # (128x128) and the office's view 1 (128x96). For each scene, average spp (SPPS) and seed
 # (SEEDS):
-#   - uniform sobol and uniform stratified;
-#   - the adaptive sampler's default (preset display: cs-sqrt over sobol);
+#   - uniform sobol, uniform stratified and uniform zsobol (pbrt-v4's default);
+#   - the adaptive sampler's default (preset display: cs-sqrt over sobol), and the same over
+#     a zsobol base (each pixel's samples a stratified prefix of its own block);
 #   - Blender Cycles' practice (preset cycles: its criterion, dilated to the neighbours);
 #   - at THESIS_SPP only and for THESIS_SEEDS (the first seed by default, to keep the run
 #     short), every criterion in the thesis' set-up (preset thesis: the batch scheme, and the
@@ -94,14 +95,18 @@ row() {
     }' "$tmp/log"
 }
 
-# main_rows SCENE SPP SEED: uniform sobol and stratified, the display and cycles presets.
+# main_rows SCENE SPP SEED: uniform sobol, stratified and zsobol, the display preset over sobol
+# and zsobol, the cycles preset.
 main_rows() {
   local scene="$1" spp="$2" seed="$3" maps=false
   [ "$scene" = thesis-rt ] && [ "$seed" = "$first_seed" ] && [ "$spp" = "$thesis_spp" ] &&
     maps=true
   row "$scene" uniform sobol - "$spp" "$seed" false --sampler sobol --spp "$spp"
   row "$scene" uniform stratified - "$spp" "$seed" false --sampler stratified --spp "$spp"
+  row "$scene" uniform zsobol - "$spp" "$seed" false --sampler zsobol --spp "$spp"
   row "$scene" display cs-sqrt batch "$spp" "$seed" "$maps" --sampler adaptive --spp "$spp"
+  row "$scene" display-zsobol cs-sqrt batch "$spp" "$seed" false --sampler adaptive \
+    --spp "$spp" --param "string base" zsobol
   row "$scene" cycles cycles batch "$spp" "$seed" "$maps" --sampler adaptive --spp "$spp" \
     --param "string preset" cycles
 }
