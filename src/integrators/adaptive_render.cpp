@@ -101,7 +101,9 @@ class AdaptiveRenderer {
                     (maps_ ? kChannelStats | kGeometryStats : kNoQuantities) |
                     (display_ ? kLuminanceMoments : kNoQuantities)),
         reads_first_hit_(quantities_ & (kGeometryStats | kDepthRange)),
-        workers_([&] { return Worker{s.base->clone(), ScratchBuffer(), {}, 0, 0, 0, 0, {}, GridMax()}; }),
+        workers_([&] {
+          return Worker{s.base->clone(), ScratchBuffer(), {}, 0, 0, 0, 0, {}, GridMax()};
+        }),
         progress_(budget(), "render", options.quiet, options.progress) {}
 
   RenderStats run();

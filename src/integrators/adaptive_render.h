@@ -2,9 +2,12 @@
 // pixel gets under the batch (thesis ch. 6), tree (sec. 4.4) and supersample (sec. 4.3)
 // schemes. Called by RayIntegrator::render() when the scene's sampler is adaptive.
 //
-// The thesis and cycles presets of the batch scheme, the tree and supersample work in
-// synchronous rounds over the whole image (a round's pixels are traced in parallel with TBB,
-// and the next round is chosen only after all of them are done). The display preset (the
+// Where every pixel decides on its own samples alone (the thesis preset's batch scheme and
+// the tree under a threshold) each pixel is refined to the end on one thread, the pixels in
+// parallel. The cycles preset (which reads the neighbours), the budgeted thesis batch and
+// tree, and the supersample scheme work in synchronous rounds over the whole image (a
+// round's pixels are traced in parallel with TBB, and the next round is chosen only after all
+// of them are done). The display preset (the
 // default) has no rounds: after the first pass each 16x16 tile gets its share of the budget
 // and spends it on one thread, the next batch always to its pixel of highest priority, the
 // tiles in parallel; the budget is shared out in 8 phases, each from the spreads at its start

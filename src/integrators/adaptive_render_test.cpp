@@ -106,10 +106,14 @@ TEST(AdaptiveRender, InfiniteThresholdEqualsUniformSamplingBitwise) {
     }
 }
 
+// Under a threshold the thesis preset refines each pixel on its own thread: the image is the
+// same for one and two threads.
 TEST(AdaptiveRender, BatchRefinesTheEdgeOnly) {
-  Scene scene = make_scene("adaptive", {float_param("threshold", 1e-4f),
-                                        int_param("maxspp", 64), string_param("preset", "thesis")});
-  RenderStats stats = render(scene);
+  std::vector<Parameter> params{float_param("threshold", 1e-4f), int_param("maxspp", 64),
+                                string_param("preset", "thesis")};
+  Scene scene = make_scene("adaptive", params), two = make_scene("adaptive", params);
+  RenderStats stats = render(scene, 1);
+  render(two, 2);
   const Film& film = *scene.film;
   long long total = check_spp_map(film);
   EXPECT_EQ(uint64_t(total), stats.camera_samples);
@@ -122,6 +126,8 @@ TEST(AdaptiveRender, BatchRefinesTheEdgeOnly) {
       else EXPECT_EQ(n, 8) << x << " " << y;
       EXPECT_EQ((n - 8) % 8, 0);  // whole batches below maxspp 64
       EXPECT_LE(n, 64);
+      EXPECT_EQ(two.film->pixel_samples({x, y}), n);
+      EXPECT_EQ(two.film->pixel_rgb({x, y}), film.pixel_rgb({x, y}));
     }
   EXPECT_GT(film.channel({kEdgeColumn, 3}, 1), 0);  // contrast the criterion saw
   EXPECT_EQ(film.channel({2, 3}, 1), 0);

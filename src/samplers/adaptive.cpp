@@ -77,9 +77,10 @@ constexpr Choice<AdaptiveScheme> kSchemes[] = {{"batch", AdaptiveScheme::Batch},
 constexpr Choice<AdaptivePreset> kPresets[] = {{"display", AdaptivePreset::Display},
                                                {"thesis", AdaptivePreset::Thesis},
                                                {"cycles", AdaptivePreset::Cycles}};
-// zsobol keeps a pixel's first 4^k samples an aligned block of the (0,2)-sequence in every
-// dimension (its digit shuffles permute within blocks); paddedsobol, whose prefixes are
-// random subsets of its net, is left out as stratified is not offered to users by default.
+// Bases whose every prefix of a pixel's samples is well distributed, and stratified (whose
+// prefixes are not, see make_base). zsobol keeps a pixel's first 4^k samples an aligned block
+// of the (0,2)-sequence in every dimension (its digit shuffles permute within blocks);
+// paddedsobol is not offered, since its permuted indices make a prefix a random subset.
 constexpr const char* kBases[] = {"sobol", "zsobol", "stratified", "halton", "independent"};
 
 // The display preset's threshold on its priority (display sigma / n): a pixel whose displayed
