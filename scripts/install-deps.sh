@@ -6,7 +6,7 @@ set -euo pipefail
 
 packages=(
   build-essential cmake ninja-build ccache pkg-config
-  libembree-dev libopenimageio-dev libopenexr-dev libosd-dev libtbb-dev
+  libembree-dev libopenimageio-dev libopenexr-dev libimath-dev libosd-dev libtbb-dev
   libcli11-dev libfmt-dev libgtest-dev libboost-math-dev libboost-random-dev zlib1g-dev
   libtomlplusplus-dev nlohmann-json3-dev
   chromium  # the regression report's browser test (test/regress_report_test.cpp)
