@@ -1,6 +1,7 @@
 // The adaptive image loops on a scene without geometry: an integrator whose radiance is a
 // vertical edge (bright right of x = 0.05 in the orthographic camera's screen window [-1, 1]),
 // so that column 8 of a 16-pixel-wide image straddles it and every other pixel is flat.
+#include <Imath/half.h>
 #include <gtest/gtest.h>
 #include <tbb/task_arena.h>
 
@@ -105,10 +106,14 @@ TEST(AdaptiveRender, InfiniteThresholdEqualsUniformSamplingBitwise) {
     }
 }
 
+// Under a threshold the thesis preset refines each pixel on its own thread: the image is the
+// same for one and two threads.
 TEST(AdaptiveRender, BatchRefinesTheEdgeOnly) {
-  Scene scene = make_scene("adaptive", {float_param("threshold", 1e-4f),
-                                        int_param("maxspp", 64), string_param("preset", "thesis")});
-  RenderStats stats = render(scene);
+  std::vector<Parameter> params{float_param("threshold", 1e-4f), int_param("maxspp", 64),
+                                string_param("preset", "thesis")};
+  Scene scene = make_scene("adaptive", params), two = make_scene("adaptive", params);
+  RenderStats stats = render(scene, 1);
+  render(two, 2);
   const Film& film = *scene.film;
   long long total = check_spp_map(film);
   EXPECT_EQ(uint64_t(total), stats.camera_samples);
@@ -121,6 +126,8 @@ TEST(AdaptiveRender, BatchRefinesTheEdgeOnly) {
       else EXPECT_EQ(n, 8) << x << " " << y;
       EXPECT_EQ((n - 8) % 8, 0);  // whole batches below maxspp 64
       EXPECT_LE(n, 64);
+      EXPECT_EQ(two.film->pixel_samples({x, y}), n);
+      EXPECT_EQ(two.film->pixel_rgb({x, y}), film.pixel_rgb({x, y}));
     }
   EXPECT_GT(film.channel({kEdgeColumn, 3}, 1), 0);  // contrast the criterion saw
   EXPECT_EQ(film.channel({2, 3}, 1), 0);
@@ -257,8 +264,9 @@ TEST(AdaptiveRender, TreeSamplesAreNodeSamplesTimesLeaves) {
       else EXPECT_EQ(n, 8);
       EXPECT_EQ(scene.film->pixel_rgb({x, y}).g, two.film->pixel_rgb({x, y}).g);
     }
-  // A flat pixel's tree estimate is its colour.
-  EXPECT_FLOAT_EQ(scene.film->pixel_rgb({0, 0}).r, 0.1f);
+  // A flat pixel's tree estimate is its colour as the tree keeps it (integrators/tree_sample.h:
+  // a half, 0.1 to 11 significant bits).
+  EXPECT_FLOAT_EQ(scene.film->pixel_rgb({0, 0}).r, float(Imath::half(0.1f)));
   // The edge pixel's estimate lies between the two sides.
   RGB edge = scene.film->pixel_rgb({kEdgeColumn, 5});
   EXPECT_GT(edge.r, 0.1f);
