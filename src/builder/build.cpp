@@ -27,6 +27,7 @@ class MaterialTable {
   MaterialTable(const SceneDescription& d, const NamedTextures& textures)
       : description_(d), textures_(textures) {
     context_.textures = &textures_;
+    context_.search_directory = d.search_directory;
     context_.named_material = [this](const std::string& name, const FileLoc& loc) {
       return named(name, loc);
     };

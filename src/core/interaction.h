@@ -22,7 +22,10 @@ struct SurfaceInteraction {
   float t = 0;           // ray parameter of the hit
   Normal3 n;             // geometric normal, unit, on the shape's outside (ReverseOrientation flips it)
   Normal3 ns;            // shading normal, unit, in the hemisphere of n
-  Vec3 dpdu;             // surface tangent along u, for anisotropic shading frames
+  // pbrt-v4's shading geometry: the partial derivatives of the shading point and normal in
+  // (u, v). dpdu orients anisotropic BSDFs; bump and normal maps perturb all four.
+  Vec3 dpdu, dpdv;
+  Normal3 dndu, dndv;
   Point2 uv;
   Vec3 wo;               // unit direction back towards the ray origin
   const Material* material = nullptr;   // null only for surfaces with no material at all

@@ -45,11 +45,15 @@ inline void record_first_hit(FirstHit*& first_hit, const SurfaceInteraction& si,
 
 // The BSDF at a hit; empty for surfaces without one ("interface"), which rays pass through.
 // Stochastic material choices (mix) use a hash of the hit position and direction, so that they
-// do not depend on the sampler's dimension order.
-inline BSDF surface_bsdf(const SurfaceInteraction& si, ScratchBuffer& scratch) {
+// do not depend on the sampler's dimension order. As pbrt-v4's GetBSDF does, the hit's shading
+// normal becomes the BSDF's (bump and normal maps perturb it) for the cosines and light samples
+// that follow.
+inline BSDF surface_bsdf(SurfaceInteraction& si, ScratchBuffer& scratch) {
   const Material* material = si.material;
   if (!material) return BSDF();
-  return material->bsdf(si, material->uses_choice() ? hash_float(si.p, si.wo) : 0, scratch);
+  BSDF bsdf = material->bsdf(si, material->uses_choice() ? hash_float(si.p, si.wo) : 0, scratch);
+  if (bsdf) si.ns = bsdf.shading_normal();
+  return bsdf;
 }
 
 class RayIntegrator : public Integrator {

@@ -62,6 +62,7 @@ class BSDF {
     bxdf_->regularize();
     flags_ = bxdf_->flags();
   }
+  Normal3 shading_normal() const { return frame_.z; }
   Vec3 to_local(const Vec3& v) const { return frame_.to_local(v); }
   Vec3 from_local(const Vec3& v) const { return frame_.from_local(v); }
 

@@ -1,5 +1,6 @@
 // "dielectric": glass-like interfaces, smooth or rough.
 #include "materials/dielectric_bxdf.h"
+#include "materials/bump_map.h"
 #include "materials/material.h"
 #include "materials/material_params.h"
 
@@ -24,10 +25,12 @@ class DielectricMaterial final : public Material {
 const Registrar kRegistrar(
     material_registry(),
     PluginInfo{"", "dielectric", "Dielectric interface: Fresnel reflection and refraction",
-               concat_specs({eta_param_spec()}, RoughnessParams::param_specs())},
+               concat_specs(concat_specs({eta_param_spec()}, RoughnessParams::param_specs()),
+                            bump_param_specs())},
     [](const ParamDict& params, const MaterialContext& ctx) -> std::shared_ptr<const Material> {
-      return std::make_shared<DielectricMaterial>(read_eta(params),
-                                                  RoughnessParams(params, textures_of(ctx)));
+      return with_bump_map(params, ctx,
+                           std::make_shared<DielectricMaterial>(
+                               read_eta(params), RoughnessParams(params, textures_of(ctx))));
     });
 
 }  // namespace

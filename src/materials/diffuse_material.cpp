@@ -1,5 +1,6 @@
 // "diffuse": Lambertian reflection.
 #include "materials/diffuse_bxdf.h"
+#include "materials/bump_map.h"
 #include "materials/material.h"
 #include "materials/material_params.h"
 
@@ -22,10 +23,13 @@ class DiffuseMaterial final : public Material {
 const Registrar kRegistrar(
     material_registry(),
     PluginInfo{"", "diffuse", "Lambertian reflection",
-               {{"reflectance", "spectrum texture", "0.5 0.5 0.5", "albedo, clamped to [0, 1]"}}},
+               concat_specs({{"reflectance", "spectrum texture", "0.5 0.5 0.5",
+                              "albedo, clamped to [0, 1]"}},
+                            bump_param_specs())},
     [](const ParamDict& params, const MaterialContext& ctx) -> std::shared_ptr<const Material> {
-      return std::make_shared<DiffuseMaterial>(
-          get_spectrum_texture(params, "reflectance", RGB(0.5f), textures_of(ctx)));
+      return with_bump_map(params, ctx,
+                           std::make_shared<DiffuseMaterial>(get_spectrum_texture(
+                               params, "reflectance", RGB(0.5f), textures_of(ctx))));
     });
 
 }  // namespace

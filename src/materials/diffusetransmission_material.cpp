@@ -1,5 +1,6 @@
 // "diffusetransmission": Lambertian reflection and transmission.
 #include "materials/diffuse_transmission_bxdf.h"
+#include "materials/bump_map.h"
 #include "materials/material.h"
 #include "materials/material_params.h"
 
@@ -27,16 +28,20 @@ class DiffuseTransmissionMaterial final : public Material {
 const Registrar kRegistrar(
     material_registry(),
     PluginInfo{"", "diffusetransmission", "Lambertian reflection and Lambertian transmission",
-               {{"reflectance", "spectrum texture", "0.25 0.25 0.25", "albedo of the reflection"},
-                {"transmittance", "spectrum texture", "0.25 0.25 0.25",
-                 "albedo of the transmission"},
-                {"scale", "float", "1",
-                 "scales both; the products are clamped to [0, 1]"}}},
+               concat_specs({{"reflectance", "spectrum texture", "0.25 0.25 0.25",
+                              "albedo of the reflection"},
+                             {"transmittance", "spectrum texture", "0.25 0.25 0.25",
+                              "albedo of the transmission"},
+                             {"scale", "float", "1",
+                              "scales both; the products are clamped to [0, 1]"}},
+                            bump_param_specs())},
     [](const ParamDict& params, const MaterialContext& ctx) -> std::shared_ptr<const Material> {
-      return std::make_shared<DiffuseTransmissionMaterial>(
-          get_spectrum_texture(params, "reflectance", RGB(0.25f), textures_of(ctx)),
-          get_spectrum_texture(params, "transmittance", RGB(0.25f), textures_of(ctx)),
-          params.get_float("scale", 1));
+      return with_bump_map(
+          params, ctx,
+          std::make_shared<DiffuseTransmissionMaterial>(
+              get_spectrum_texture(params, "reflectance", RGB(0.25f), textures_of(ctx)),
+              get_spectrum_texture(params, "transmittance", RGB(0.25f), textures_of(ctx)),
+              params.get_float("scale", 1)));
     });
 
 }  // namespace

@@ -36,6 +36,7 @@ class Material {
 
 struct MaterialContext {
   const NamedTextures* textures = nullptr;
+  std::string search_directory;  // where relative file names (normal maps) resolve
   // Looks up a named material for materials that combine others ("mix"); throws a SceneError
   // at `loc` if it does not exist.
   std::function<std::shared_ptr<const Material>(const std::string& name, const FileLoc& loc)>

@@ -20,11 +20,14 @@ inline TextureEvalContext texture_eval_context(const SurfaceInteraction& si) {
 }
 
 // pbrt-v4's microfacet roughness parameters: "uroughness" and "vroughness" (each defaulting to
-// "roughness", default 0) and "remaproughness".
+// "roughness", default 0) and "remaproughness". Layered materials name one set per layer with
+// a prefix ("interface.roughness", "conductor.roughness") and share "remaproughness".
 class RoughnessParams {
  public:
-  static std::vector<ParamSpec> param_specs();
-  RoughnessParams(const ParamDict& params, const NamedTextures& textures);
+  // The three roughness parameters of each prefix, then "remaproughness".
+  static std::vector<ParamSpec> param_specs(const std::vector<std::string>& prefixes = {""});
+  RoughnessParams(const ParamDict& params, const NamedTextures& textures,
+                  const std::string& prefix = "");
   TrowbridgeReitz distribution(const TextureEvalContext& ctx) const;
 
  private:
@@ -34,9 +37,25 @@ class RoughnessParams {
 
 // pbrt-v4's "eta" of dielectric interfaces: a float, or a spectrum (named, e.g. "glass-BK7", or
 // sampled). entropic renders in RGB, so a spectrum's green channel is used and dispersion is
-// not modelled. Default 1.5; must be positive.
-ParamSpec eta_param_spec();
-float read_eta(const ParamDict& params);
+// not modelled. Default 1.5; must be positive. `name` is "eta" or "interface.eta".
+ParamSpec eta_param_spec(const std::string& name = "eta");
+float read_eta(const ParamDict& params, const std::string& name = "eta");
+
+// pbrt-v4's conductor index: spectra "<prefix>eta" and "<prefix>k" (default copper), or a
+// normal-incidence "reflectance" instead of both.
+class ConductorIndexParams {
+ public:
+  static std::vector<ParamSpec> param_specs(const std::string& prefix = "");
+  // `material` names the material in errors.
+  ConductorIndexParams(const ParamDict& params, const NamedTextures& textures,
+                       const std::string& material, const std::string& prefix = "");
+  // eta and k at ctx; a reflectance r gives eta = 1 and k = 2 sqrt(r) / sqrt(1 - r), which
+  // reflect exactly r at normal incidence.
+  void evaluate(const TextureEvalContext& ctx, RGB* eta, RGB* k) const;
+
+ private:
+  std::shared_ptr<const Texture> eta_, k_, reflectance_;  // eta and k, or reflectance
+};
 
 // Evaluates `t` at `ctx` clamped to [lo, hi] per channel.
 RGB evaluate_clamped(const Texture& t, const TextureEvalContext& ctx, float lo, float hi);

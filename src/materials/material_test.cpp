@@ -133,14 +133,37 @@ TEST(Material, UnusedAndUnknownParametersAreErrors) {
                                        number_param(ParamType::Float, "roughness", {0.2}, 9)}),
             "s.pbrt:9:5: error: parameter 'roughness' is not used by material 'dielectric' "
             "with these settings");
-  EXPECT_EQ(error_of(f, "diffuse", {string_param(ParamType::Texture, "normalmap", {"n"}, 3)}),
-            "s.pbrt:3:5: error: unknown parameter 'normalmap' for material 'diffuse'; valid "
-            "parameters: \"spectrum texture reflectance\"");
+  EXPECT_EQ(error_of(f, "diffuse", {number_param(ParamType::Float, "sigma", {20}, 3)}),
+            "s.pbrt:3:5: error: unknown parameter 'sigma' for material 'diffuse'; valid "
+            "parameters: \"spectrum texture reflectance\", \"float texture displacement\", "
+            "\"string normalmap\"");
   EXPECT_EQ(error_of(f, "diffuse", {number_param(ParamType::Float, "reflectance", {0.5}, 2)}),
             "s.pbrt:2:5: error: parameter 'reflectance' has type float; expected rgb, spectrum "
             "or blackbody");
   EXPECT_EQ(error_of(f, "diffuse", {string_param(ParamType::Texture, "reflectance", {"no"}, 6)}),
             "s.pbrt:6:5: error: spectrum texture 'no' is not defined");
+}
+
+TEST(Material, CoatedConductorUnderAnIndexMatchedCoatIsTheConductor) {
+  // interface.eta 1 lets all light through a coat of no thickness, and divides the metal's
+  // (default copper) eta and k by 1: the conductor's own BSDF remains.
+  Fixture f;
+  ScratchBuffer scratch;
+  auto coated = f.make("coatedconductor",
+                       {number_param(ParamType::Float, "interface.eta", {1}),
+                        number_param(ParamType::Float, "thickness", {1e-5}),
+                        number_param(ParamType::Float, "conductor.roughness", {0.3})});
+  auto metal = f.make("conductor", {number_param(ParamType::Float, "roughness", {0.3})});
+  Vec3 wo = normalize(Vec3(0.3f, 0.1f, 1)), wi = normalize(Vec3(-0.5f, 0.2f, 1));
+  RGB expected = metal->bsdf(hit(), 0.5f, scratch).f(wo, wi);
+  RGB got = coated->bsdf(hit(), 0.5f, scratch).f(wo, wi);
+  EXPECT_NEAR(got.r, expected.r, 1e-4f * expected.r);
+  EXPECT_NEAR(got.b, expected.b, 1e-4f * expected.b);
+  EXPECT_EQ(error_of(f, "coatedconductor",
+                     {number_param(ParamType::RGB, "reflectance", {0.5, 0.5, 0.5}, 3),
+                      number_param(ParamType::RGB, "conductor.k", {1, 1, 1}, 4)}),
+            "s.pbrt:3:5: error: coatedconductor takes either \"reflectance\" or "
+            "\"conductor.eta\" and \"conductor.k\", not both");
 }
 
 TEST(Material, CoatedDiffuseValidatesItsWalk) {

@@ -1,4 +1,5 @@
 // "thindielectric": a thin dielectric slab, reflecting and transmitting without refraction.
+#include "materials/bump_map.h"
 #include "materials/material.h"
 #include "materials/material_params.h"
 #include "materials/thin_dielectric_bxdf.h"
@@ -28,16 +29,21 @@ const Registrar kRegistrar(
     material_registry(),
     PluginInfo{"", "thindielectric",
                "Thin dielectric slab: specular reflection and straight-through transmission",
-               {eta_param_spec(),
-                // Not in pbrt-v4 (its slab is grey): MGF's coloured panes need them.
-                {"reflectance", "spectrum texture", "1 1 1",
-                 "entropic extension: tint of the reflected light, clamped to [0, 1]"},
-                {"transmittance", "spectrum texture", "1 1 1",
-                 "entropic extension: tint of the transmitted light, clamped to [0, 1]"}}},
+               concat_specs(
+                   {eta_param_spec(),
+                    // Not in pbrt-v4 (its slab is grey): MGF's coloured panes need them.
+                    {"reflectance", "spectrum texture", "1 1 1",
+                     "entropic extension: tint of the reflected light, clamped to [0, 1]"},
+                    {"transmittance", "spectrum texture", "1 1 1",
+                     "entropic extension: tint of the transmitted light, clamped to [0, 1]"}},
+                   bump_param_specs())},
     [](const ParamDict& params, const MaterialContext& ctx) -> std::shared_ptr<const Material> {
-      return std::make_shared<ThinDielectricMaterial>(
-          read_eta(params), get_spectrum_texture(params, "reflectance", RGB(1), textures_of(ctx)),
-          get_spectrum_texture(params, "transmittance", RGB(1), textures_of(ctx)));
+      return with_bump_map(
+          params, ctx,
+          std::make_shared<ThinDielectricMaterial>(
+              read_eta(params),
+              get_spectrum_texture(params, "reflectance", RGB(1), textures_of(ctx)),
+              get_spectrum_texture(params, "transmittance", RGB(1), textures_of(ctx))));
     });
 
 }  // namespace

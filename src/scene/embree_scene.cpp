@@ -296,8 +296,11 @@ std::optional<SurfaceInteraction> EmbreeScene::intersect(const Ray& ray) const {
     si = primitive->geometry->interaction(prim, local, hit);
     si.p = to_world.point(si.p);
     si.n = normalize(to_world.normal(si.n));
+    si.dndu = normal_derivative_to_world(to_world, si.ns, si.dndu);
+    si.dndv = normal_derivative_to_world(to_world, si.ns, si.dndv);
     si.ns = normalize(to_world.normal(si.ns));
     si.dpdu = to_world.vector(si.dpdu);
+    si.dpdv = to_world.vector(si.dpdv);
   }
   si.t = hit.t;
   si.wo = -normalize(ray.d);

@@ -11,11 +11,13 @@
 
 namespace entropic {
 
-// A point on an analytic surface in object space; n is the unit outward normal.
+// A point on an analytic surface in object space; n is the unit outward normal, dndu and dndv
+// its derivatives.
 struct LocalPoint {
   Point3 p;
   Normal3 n;
-  Vec3 dpdu;
+  Vec3 dpdu, dpdv;
+  Normal3 dndu, dndv;
   Point2 uv;
 };
 
@@ -59,8 +61,11 @@ class AnalyticGeometry : public Geometry {
     t = surface_.intersect(o, d, t - window, t + window).value_or(t);
     LocalPoint lp = surface_.point(o + d * t);
     Normal3 n = frame_.normal_to_world(lp.n);
-    return surface_interaction(ray, hit.t, frame_.point_to_world(lp.p), n, n,
-                               frame_.vector_to_world(lp.dpdu), lp.uv);
+    SurfaceDerivatives derivatives{frame_.vector_to_world(lp.dpdu), frame_.vector_to_world(lp.dpdv),
+                         frame_.normal_derivative_to_world(lp.n, lp.dndu),
+                         frame_.normal_derivative_to_world(lp.n, lp.dndv)};
+    return surface_interaction(ray, hit.t, frame_.point_to_world(lp.p), n, n, derivatives,
+                               lp.uv);
   }
 
   float area(int) const final { return area_; }

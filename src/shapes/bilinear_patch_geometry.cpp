@@ -107,24 +107,71 @@ BilinearPatchGeometry::SurfacePoint BilinearPatchGeometry::evaluate(int prim, fl
       s.n = face_forward(s.n, s.ns);
     }
   }
-  s.dpdu = dpdu;
   s.uv = Point2(u, v);
   if (!mesh_.uvs.empty()) {
     const auto& T = mesh_.uvs;
     s.uv = lerp2(v, lerp2(u, T[vi[0]], T[vi[1]]), lerp2(u, T[vi[2]], T[vi[3]]));
-    // dp/ds by the chain rule through the (u, v) -> (s, t) map.
+  }
+  return s;
+}
+
+SurfaceDerivatives BilinearPatchGeometry::derivatives(int prim, float u, float v,
+                                                     const SurfacePoint& s) const {
+  const Point3 &p00 = corner(prim, 0), &p10 = corner(prim, 1), &p01 = corner(prim, 2),
+               &p11 = corner(prim, 3);
+  SurfaceDerivatives d;
+  d.dpdu = lerp3(v, p10 - p00, p11 - p01);
+  d.dpdv = lerp3(u, p01 - p00, p11 - p10);
+  // The normal's derivatives by the Weingarten equations: a bilinear patch has d2p/du2 =
+  // d2p/dv2 = 0, so only the mixed second derivative bends it.
+  Vec3 d2pduv = (p00 - p01) + (p11 - p10);
+  Normal3 nc = cross(d.dpdu, d.dpdv);
+  if (length_squared(nc) > 0) {
+    Normal3 n = normalize(nc);
+    float E = dot(d.dpdu, d.dpdu), F = dot(d.dpdu, d.dpdv), G = dot(d.dpdv, d.dpdv);
+    float f = dot(n, d2pduv), egf2 = E * G - F * F;
+    float inv = egf2 > 0 ? 1 / egf2 : 0;
+    d.dndu = (d.dpdu * (f * F) - d.dpdv * (f * E)) * inv;
+    d.dndv = (d.dpdv * (f * F) - d.dpdu * (f * G)) * inv;
+    if (dot(n, s.n) < 0) {  // the orientation flips of evaluate()
+      d.dndu = -d.dndu;
+      d.dndv = -d.dndv;
+    }
+  }
+  const int* vi = &mesh_.indices[4 * prim];
+  bool shading_normals = !mesh_.normals.empty();
+  if (shading_normals) {
+    const auto& N = mesh_.normals;
+    float sign = mesh_.reverse_orientation ? -1 : 1;  // as evaluate() flips the shading normal
+    d.dndu = lerp3(v, N[vi[1]] - N[vi[0]], N[vi[3]] - N[vi[2]]) * sign;
+    d.dndv = lerp3(u, N[vi[2]] - N[vi[0]], N[vi[3]] - N[vi[1]]) * sign;
+  }
+  if (!mesh_.uvs.empty()) {
+    // Derivatives in (s, t) by the chain rule through the (u, v) -> (s, t) map.
+    const auto& T = mesh_.uvs;
     Vec2 dstdu = lerp2(v, T[vi[1]] - T[vi[0]], T[vi[3]] - T[vi[2]]);
     Vec2 dstdv = lerp2(u, T[vi[2]] - T[vi[0]], T[vi[3]] - T[vi[1]]);
     float det = dstdu.x * dstdv.y - dstdu.y * dstdv.x;
-    if (std::abs(det) > 1e-9f) s.dpdu = (dpdu * dstdv.y - dpdv * dstdu.y) / det;
+    if (std::abs(det) > 1e-9f) {
+      auto to_st = [&](Vec3* du, Vec3* dv) {
+        Vec3 ds = (*du * dstdv.y - *dv * dstdu.y) / det;
+        Vec3 dt = (*dv * dstdu.x - *du * dstdv.x) / det;
+        *du = ds;
+        *dv = dt;
+      };
+      to_st(&d.dpdu, &d.dpdv);
+      to_st(&d.dndu, &d.dndv);
+    }
   }
-  return s;
+  if (shading_normals) orthogonal_shading_tangents(s.ns, &d.dpdu, &d.dpdv);
+  return d;
 }
 
 SurfaceInteraction BilinearPatchGeometry::interaction(int prim, const Ray& ray,
                                                       const PrimitiveHit& hit) const {
   SurfacePoint s = evaluate(prim, hit.u, hit.v);
-  return surface_interaction(ray, hit.t, s.p, s.n, s.ns, s.dpdu, s.uv);
+  return surface_interaction(ray, hit.t, s.p, s.n, s.ns, derivatives(prim, hit.u, hit.v, s),
+                             s.uv);
 }
 
 ShapeSample BilinearPatchGeometry::sample(int prim, Point2 u) const {

@@ -40,11 +40,12 @@ class BilinearPatchGeometry final : public Geometry {
   struct SurfacePoint {
     Point3 p;
     Normal3 n, ns;
-    Vec3 dpdu;
     Point2 uv;
     float jacobian;  // |dp/du x dp/dv| in patch parameters
   };
   SurfacePoint evaluate(int prim, float u, float v) const;
+  // The shading derivatives at (u, v), in uv coordinates if the mesh has them.
+  SurfaceDerivatives derivatives(int prim, float u, float v, const SurfacePoint& s) const;
   // The patch parameters of a point on the patch (Gauss-Newton on the position).
   Point2 invert(int prim, const Point3& p) const;
   const Point3& corner(int prim, int i) const { return mesh_.positions[mesh_.indices[4 * prim + i]]; }

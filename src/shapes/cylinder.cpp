@@ -42,6 +42,8 @@ class CylinderSurface {
     lp.p = Point3(float(x), float(y), float(hit.z));
     lp.n = Normal3(float(x / r_), float(y / r_), 0);
     lp.dpdu = Vec3(float(-phi_max_ * y), float(phi_max_ * x), 0);
+    lp.dpdv = Vec3(0, 0, float(z_max_ - z_min_));
+    lp.dndu = lp.dpdu / float(r_);  // the normal (x, y, 0) / r turns with phi only
     lp.uv = Point2(float(azimuth(x, y) / phi_max_), float((hit.z - z_min_) / (z_max_ - z_min_)));
     return lp;
   }

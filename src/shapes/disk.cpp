@@ -36,6 +36,9 @@ class DiskSurface {
     lp.p = Point3(float(hit.x), float(hit.y), float(h_));
     lp.n = Normal3(0, 0, 1);
     lp.dpdu = Vec3(float(-phi_max_ * hit.y), float(phi_max_ * hit.x), 0);
+    // v grows inwards; the normal is constant (dndu = dndv = 0).
+    if (r_hit > 0)
+      lp.dpdv = Vec3(float(hit.x * (ri_ - r_) / r_hit), float(hit.y * (ri_ - r_) / r_hit), 0);
     lp.uv = Point2(float(azimuth(hit.x, hit.y) / phi_max_),
                    r_ > ri_ ? float((r_ - r_hit) / (r_ - ri_)) : 0.0f);
     return lp;

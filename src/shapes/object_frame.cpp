@@ -41,6 +41,12 @@ Normal3 ObjectFrame::normal_to_world(const Normal3& n_object) const {
   return flip_normals_ ? -n : n;
 }
 
+Normal3 ObjectFrame::normal_derivative_to_world(const Normal3& n_object,
+                                                const Normal3& dn_object) const {
+  Normal3 dn = entropic::normal_derivative_to_world(to_world_, n_object, dn_object);
+  return flip_normals_ ? -dn : dn;
+}
+
 Normal3 ObjectFrame::normal_to_object(const Normal3& n_world) const {
   // Normals map back by the transpose of the linear part.
   const auto& m = to_world_.matrix().m;

@@ -22,6 +22,9 @@ class ObjectFrame {
   // The unit world normal of an outward object-space normal, flipped as pbrt-v4 flips
   // quadric normals: by ReverseOrientation XOR a handedness-swapping transform.
   Normal3 normal_to_world(const Normal3& n_object) const;
+  // The derivative of normal_to_world(n_object) given the derivative of n_object (flipped
+  // with it).
+  Normal3 normal_derivative_to_world(const Normal3& n_object, const Normal3& dn_object) const;
   // The outward unit object-space normal of a world normal from normal_to_world().
   Normal3 normal_to_object(const Normal3& n_world) const;
 

@@ -30,20 +30,39 @@ Bounds3 Geometry::primitive_bounds(int) const {
 }
 
 SurfaceInteraction surface_interaction(const Ray& ray, float t, const Point3& p, const Normal3& n,
-                                       const Normal3& ns, const Vec3& dpdu, Point2 uv) {
+                                       const Normal3& ns, const SurfaceDerivatives& d, Point2 uv) {
   SurfaceInteraction si;
   si.p = p;
   si.t = t;
   si.n = n;
   si.ns = ns;
-  si.dpdu = dpdu;
-  if (!(length_squared(cross(si.dpdu, si.n)) > 0)) {
-    Vec3 unused;
-    coordinate_system(si.n, &si.dpdu, &unused);
-  }
+  si.dpdu = d.dpdu;
+  si.dpdv = d.dpdv;
+  si.dndu = d.dndu;
+  si.dndv = d.dndv;
+  if (!(length_squared(cross(si.dpdu, si.n)) > 0))
+    coordinate_system(si.n, &si.dpdu, &si.dpdv);
+  else if (!(length_squared(cross(si.dpdv, si.n)) > 0))
+    si.dpdv = cross(si.n, si.dpdu);
   si.uv = uv;
   si.wo = -normalize(ray.d);
   return si;
+}
+
+void orthogonal_shading_tangents(const Normal3& ns, Vec3* dpdu, Vec3* dpdv) {
+  *dpdv = cross(ns, *dpdu);
+  if (length_squared(*dpdv) > 0)
+    *dpdu = cross(*dpdv, ns);
+  else
+    coordinate_system(ns, dpdu, dpdv);
+}
+
+Normal3 normal_derivative_to_world(const Transform& to_world, const Normal3& n, const Normal3& dn) {
+  Normal3 m = to_world.normal(n), dm = to_world.normal(dn);
+  float len = length(m);
+  if (!(len > 0)) return Normal3(0, 0, 0);
+  Normal3 nw = m / len;
+  return (dm - nw * dot(nw, dm)) / len;
 }
 
 void transform_vertices(const Transform& object_to_world, std::vector<Point3>* positions,

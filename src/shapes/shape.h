@@ -75,11 +75,29 @@ class Geometry {
   virtual float pdf_solid_angle(int prim, const Point3& ref, const SurfaceInteraction& hit) const;
 };
 
+// The shading geometry's partial derivatives at a surface point (SurfaceInteraction's
+// dpdu, dpdv, dndu, dndv).
+struct SurfaceDerivatives {
+  Vec3 dpdu, dpdv;
+  Normal3 dndu, dndv;
+};
+
 // The hit record Geometry::interaction returns for `ray` reaching a surface point at ray
 // parameter t. A dpdu that is zero or parallel to n (degenerate uvs, a pole of the
-// parameterisation) is replaced by a tangent of n: shading frames are built from it.
+// parameterisation) is replaced, with dpdv, by tangents of n: shading frames are built from
+// it; a dpdv alone that is degenerate becomes n x dpdu (pbrt-v4's orientation, n along
+// dpdu x dpdv).
 SurfaceInteraction surface_interaction(const Ray& ray, float t, const Point3& p, const Normal3& n,
-                                       const Normal3& ns, const Vec3& dpdu, Point2 uv);
+                                       const Normal3& ns, const SurfaceDerivatives& d, Point2 uv);
+
+// pbrt-v4's shading tangents for a shading normal that differs from the geometric one:
+// `dpdu` made orthogonal to ns (any tangent of ns if it is parallel) and dpdv = ns x dpdu.
+void orthogonal_shading_tangents(const Normal3& ns, Vec3* dpdu, Vec3* dpdv);
+
+// The derivative of a unit normal after a transform, given the object-space unit normal n and
+// its derivative dn: normals map by the inverse transpose and are renormalised, so the world
+// derivative is the part of the mapped dn across the world normal, over the mapped length.
+Normal3 normal_derivative_to_world(const Transform& to_world, const Normal3& n, const Normal3& dn);
 
 // A mesh's object-space vertices taken to world space: positions as points, normals as normals,
 // renormalised (zero normals stay zero).

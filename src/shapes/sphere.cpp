@@ -44,6 +44,14 @@ class SphereSurface {
     lp.p = p.to_float();
     lp.n = (p * (1 / r_)).to_float();
     lp.dpdu = Vec3(float(-phi_max_ * p.y), float(phi_max_ * p.x), 0);
+    double rxy = std::sqrt(p.x * p.x + p.y * p.y);
+    double cos_phi = rxy > 0 ? p.x / rxy : 1, sin_phi = rxy > 0 ? p.y / rxy : 0;
+    double theta_range = theta_z_max_ - theta_z_min_;
+    lp.dpdv = Vec3(float(theta_range * p.z * cos_phi), float(theta_range * p.z * sin_phi),
+                   float(-theta_range * rxy));
+    // The unit normal is p / r, so its derivatives are the position's over r.
+    lp.dndu = lp.dpdu / float(r_);
+    lp.dndv = lp.dpdv / float(r_);
     lp.uv = Point2(float(phi / phi_max_),
                    float((theta - theta_z_min_) / (theta_z_max_ - theta_z_min_)));
     return lp;

@@ -71,25 +71,47 @@ TriangleMeshGeometry::SurfacePoint TriangleMeshGeometry::evaluate(int prim, floa
   return s;
 }
 
+SurfaceDerivatives TriangleMeshGeometry::derivatives(int prim, float b1, float b2,
+                                                    const Normal3& ns) const {
+  const int* v = &mesh_.indices[3 * prim];
+  // [dp02 dp12] = [dpdu dpdv] [duv02 duv12], solved for the uv parameterisation's tangents,
+  // and the same for the per-vertex normals' dndu, dndv.
+  Point2 uv[3];
+  for (int i = 0; i < 3; ++i) uv[i] = mesh_.uvs.empty() ? kDefaultUV[i] : mesh_.uvs[v[i]];
+  Vec2 duv02 = uv[0] - uv[2], duv12 = uv[1] - uv[2];
+  Vec3 dp02 = corner(prim, 0) - corner(prim, 2), dp12 = corner(prim, 1) - corner(prim, 2);
+  float det = duv02.x * duv12.y - duv02.y * duv12.x;
+  bool degenerate_uv = !(std::abs(det) > 1e-9f);
+  SurfaceDerivatives d;
+  if (!degenerate_uv) {
+    d.dpdu = (dp02 * duv12.y - dp12 * duv02.y) / det;
+    d.dpdv = (dp12 * duv02.x - dp02 * duv12.x) / det;
+  }
+  if (mesh_.normals.empty() && mesh_.tangents.empty()) return d;  // shading = geometry
+
+  // pbrt-v4's shading tangents: dpdu (or the mesh's tangents) made orthogonal to the shading
+  // normal, and dpdv = ns x dpdu.
+  Vec3 ss = d.dpdu;
+  if (!mesh_.tangents.empty())
+    ss = mesh_.tangents[v[0]] * (1 - b1 - b2) + mesh_.tangents[v[1]] * b1 +
+         mesh_.tangents[v[2]] * b2;
+  d.dpdu = ss;
+  orthogonal_shading_tangents(ns, &d.dpdu, &d.dpdv);
+  if (!mesh_.normals.empty() && !degenerate_uv) {
+    Normal3 dn02 = mesh_.normals[v[0]] - mesh_.normals[v[2]];
+    Normal3 dn12 = mesh_.normals[v[1]] - mesh_.normals[v[2]];
+    float sign = mesh_.reverse_orientation ? -1 : 1;  // as the shading normal is flipped
+    d.dndu = (dn02 * duv12.y - dn12 * duv02.y) * (sign / det);
+    d.dndv = (dn12 * duv02.x - dn02 * duv12.x) * (sign / det);
+  }
+  return d;
+}
+
 SurfaceInteraction TriangleMeshGeometry::interaction(int prim, const Ray& ray,
                                                      const PrimitiveHit& hit) const {
-  const int* v = &mesh_.indices[3 * prim];
-  Vec3 dpdu;
-  if (!mesh_.tangents.empty()) {
-    float b0 = 1 - hit.u - hit.v;
-    dpdu = mesh_.tangents[v[0]] * b0 + mesh_.tangents[v[1]] * hit.u +
-           mesh_.tangents[v[2]] * hit.v;
-  } else {
-    // dp/du from the uv parameterisation: [dp02 dp12] = [dpdu dpdv] [duv02 duv12].
-    Point2 uv[3];
-    for (int i = 0; i < 3; ++i) uv[i] = mesh_.uvs.empty() ? kDefaultUV[i] : mesh_.uvs[v[i]];
-    Vec2 duv02 = uv[0] - uv[2], duv12 = uv[1] - uv[2];
-    Vec3 dp02 = corner(prim, 0) - corner(prim, 2), dp12 = corner(prim, 1) - corner(prim, 2);
-    float det = duv02.x * duv12.y - duv02.y * duv12.x;
-    if (std::abs(det) > 1e-9f) dpdu = (dp02 * duv12.y - dp12 * duv02.y) / det;
-  }
   SurfacePoint s = evaluate(prim, hit.u, hit.v);
-  return surface_interaction(ray, hit.t, s.p, s.normals.n, s.normals.ns, dpdu, s.uv);
+  return surface_interaction(ray, hit.t, s.p, s.normals.n, s.normals.ns,
+                             derivatives(prim, hit.u, hit.v, s.normals.ns), s.uv);
 }
 
 ShapeSample TriangleMeshGeometry::sample(int prim, Point2 u) const {

@@ -41,6 +41,8 @@ class TriangleMeshGeometry final : public Geometry {
   Normals normals(int prim, float b1, float b2) const;
   // Position, normals and uv there.
   SurfacePoint evaluate(int prim, float b1, float b2) const;
+  // The shading derivatives at barycentrics (1 - b1 - b2, b1, b2), given the shading normal.
+  SurfaceDerivatives derivatives(int prim, float b1, float b2, const Normal3& ns) const;
   // The solid angle the triangle subtends from ref, if spherical sampling applies to it.
   std::optional<float> spherical_sampling_area(int prim, const Point3& ref) const;
   const Point3& corner(int prim, int i) const { return mesh_.positions[mesh_.indices[3 * prim + i]]; }

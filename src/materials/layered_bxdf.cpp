@@ -1,4 +1,4 @@
-#include "materials/coated_diffuse_bxdf.h"
+#include "materials/layered_bxdf.h"
 
 #include <bit>
 
@@ -48,24 +48,27 @@ float sample_exponential(float u, float a) { return -std::log(1 - u) / a; }
 
 }  // namespace
 
-unsigned CoatedDiffuseBxDF::flags() const {
+template <typename Bottom>
+unsigned LayeredBxDF<Bottom>::flags() const {
   unsigned f = kReflection;
   if (top_.is_specular()) f |= kSpecular;
   // A scattering medium makes the layer diffuse even over a black base (pbrt-v4's `|| albedo`):
   // its light leaves in every direction.
   if ((bottom_.flags() & kDiffuse) || !layer_.albedo.is_black()) f |= kDiffuse;
-  else if (!top_.is_specular()) f |= kGlossy;
+  else if (!top_.is_specular() || (bottom_.flags() & kGlossy)) f |= kGlossy;
   return f;
 }
 
-float CoatedDiffuseBxDF::connection_pdf(const Vec3& wi, const Vec3& w, TransportMode mode) const {
+template <typename Bottom>
+float LayeredBxDF<Bottom>::connection_pdf(const Vec3& wi, const Vec3& w, TransportMode mode) const {
   // The density of the transmission sample from wi (the other strategy for the last segment)
   // producing the inside direction -w: both MIS weights must measure the same direction.
   return top_.pdf(wi, -w, adjoint(mode), DielectricLobes::Transmission);
 }
 
-RGB CoatedDiffuseBxDF::f(const Vec3& wo_in, const Vec3& wi_in, TransportMode mode) const {
-  // The diffuse base transmits nothing, so neither does the layer.
+template <typename Bottom>
+RGB LayeredBxDF<Bottom>::f(const Vec3& wo_in, const Vec3& wi_in, TransportMode mode) const {
+  // The base transmits nothing, so neither does the layer.
   if (!same_hemisphere(wo_in, wi_in)) return RGB(0);
   // Two-sided: the coating is on whichever side wo is.
   Vec3 wo = wo_in.z > 0 ? wo_in : -wo_in, wi = wo_in.z > 0 ? wi_in : -wi_in;
@@ -132,31 +135,38 @@ RGB CoatedDiffuseBxDF::f(const Vec3& wo_in, const Vec3& wi_in, TransportMode mod
         w = bs->wi;
         continue;
       }
-      // At the diffuse base: connect to wi through the coating, then bounce.
-      float wt = specular_top
-                     ? 1
-                     : power_heuristic(1, wis->pdf, 1, bottom_.pdf(-w, -wis->wi, mode));
-      f += beta * bottom_.f(-w, -wis->wi, mode) *
-           (abs_cos_theta(wis->wi) * wt * transmittance(thickness, wis->wi) / wis->pdf) *
-           wis->f;
+      // At the base: connect to wi through the coating (a mirror base cannot be connected
+      // to), then bounce.
+      if (!specular_bottom()) {
+        float wt = specular_top
+                       ? 1
+                       : power_heuristic(1, wis->pdf, 1, bottom_.pdf(-w, -wis->wi, mode));
+        f += beta * bottom_.f(-w, -wis->wi, mode) *
+             (abs_cos_theta(wis->wi) * wt * transmittance(thickness, wis->wi) / wis->pdf) *
+             wis->f;
+      }
       auto bs = bottom_.sample_f(-w, rnd.next(), rnd.next2(), mode);
       if (!usable(bs)) break;
       beta *= bs->f * (abs_cos_theta(bs->wi) / bs->pdf);
       w = bs->wi;
       if (!specular_top) {  // the bounce may leave through the rough coating towards wi
         RGB f_exit = top_.f(-w, wi, mode);
-        if (!f_exit.is_black())
-          f += beta * f_exit *
-               (transmittance(thickness, bs->wi) *
-                power_heuristic(1, bs->pdf, 1, connection_pdf(wi, w, mode)));
+        if (!f_exit.is_black()) {
+          // After a mirror base no connection could have found this exit: no MIS.
+          float wt = specular_bottom()
+                         ? 1
+                         : power_heuristic(1, bs->pdf, 1, connection_pdf(wi, w, mode));
+          f += beta * f_exit * (transmittance(thickness, bs->wi) * wt);
+        }
       }
     }
   }
   return f / float(layer_.samples);
 }
 
-std::optional<BSDFSample> CoatedDiffuseBxDF::sample_f(const Vec3& wo_in, float uc, Point2 u,
-                                                      TransportMode mode) const {
+template <typename Bottom>
+std::optional<BSDFSample> LayeredBxDF<Bottom>::sample_f(const Vec3& wo_in, float uc, Point2 u,
+                                                        TransportMode mode) const {
   const bool flip = wo_in.z < 0;
   const Vec3 wo = flip ? -wo_in : wo_in;
   auto bs = top_.sample_f(wo, uc, u, mode, DielectricLobes::All);
@@ -227,7 +237,8 @@ std::optional<BSDFSample> CoatedDiffuseBxDF::sample_f(const Vec3& wo_in, float u
   return std::nullopt;
 }
 
-float CoatedDiffuseBxDF::pdf(const Vec3& wo_in, const Vec3& wi_in, TransportMode mode) const {
+template <typename Bottom>
+float LayeredBxDF<Bottom>::pdf(const Vec3& wo_in, const Vec3& wi_in, TransportMode mode) const {
   if (!same_hemisphere(wo_in, wi_in)) return 0;
   Vec3 wo = wo_in.z > 0 ? wo_in : -wo_in, wi = wo_in.z > 0 ? wi_in : -wi_in;
   WalkRandom rnd(hash_direction(wi), hash_direction(wo));
@@ -246,17 +257,25 @@ float CoatedDiffuseBxDF::pdf(const Vec3& wo_in, const Vec3& wi_in, TransportMode
       entered += bottom_.pdf(-wos->wi, -wis->wi, mode);
       continue;
     }
-    // Two strategies for the base bounce and the exit, combined by MIS.
+    // Two strategies for the base bounce and the exit, combined by MIS (a mirror base only
+    // has the second).
     auto rs = bottom_.sample_f(-wos->wi, rnd.next(), rnd.next2(), mode);
     if (!usable(rs)) continue;
+    float t_pdf = top_.pdf(-rs->wi, wi, mode, DielectricLobes::All);
+    if (specular_bottom()) {
+      entered += t_pdf;
+      continue;
+    }
     float r_pdf = bottom_.pdf(-wos->wi, -wis->wi, mode);
     entered += power_heuristic(1, wis->pdf, 1, r_pdf) * r_pdf;
-    float t_pdf = top_.pdf(-rs->wi, wi, mode, DielectricLobes::All);
     entered += power_heuristic(1, rs->pdf, 1, t_pdf) * t_pdf;
   }
   entered /= float(layer_.samples);
   float transmitted = 1 - fresnel_dielectric(cos_theta(wo), top_.eta());
   return lerp(0.9f, uniform_hemisphere_pdf(), reflected + transmitted * entered);
 }
+
+template class LayeredBxDF<DiffuseBxDF>;
+template class LayeredBxDF<ConductorBxDF>;
 
 }  // namespace entropic

@@ -1,11 +1,11 @@
-// The layered coateddiffuse BxDF. Its pdf() is an approximation for MIS (not the density of
-// sample_f(), whose pdf is only proportional), so instead of a chi-square test the sampled
-// path weights are checked against the stochastic f() direction by direction, and energy
-// against closed-form limits.
+// The layered BxDFs (coateddiffuse, coatedconductor). Their pdf() is an approximation for
+// MIS (not the density of sample_f(), whose pdf is only proportional), so instead of the
+// chi-square suite's test the sampled path weights are checked against the stochastic f()
+// direction by direction, and energy against closed-form limits.
 #include <gtest/gtest.h>
 
 #include "materials/bxdf_test_util.h"
-#include "materials/coated_diffuse_bxdf.h"
+#include "materials/layered_bxdf.h"
 #include "materials/fresnel.h"
 
 namespace entropic {
@@ -75,8 +75,7 @@ TEST(CoatedDiffuse, WhiteBaseUnderClearCoatConservesEnergy) {
 
 // Compares sum(weight * cos) of samples landing in each theta band with the integral of f cos
 // over the band; both estimate the same reflected energy, one from sample_f(), one from f().
-void expect_sampling_matches_f(const CoatedDiffuseBxDF& bxdf, const Vec3& wo,
-                               const char* what) {
+void expect_sampling_matches_f(const BxDF& bxdf, const Vec3& wo, const char* what) {
   constexpr int kBands = 6, kSamples = 200000;
   std::vector<double> sampled(kBands, 0.0), integrated(kBands, 0.0);
   PCG32 rng(21, 1);
@@ -110,6 +109,66 @@ void expect_sampling_matches_f(const CoatedDiffuseBxDF& bxdf, const Vec3& wo,
   if (bxdf.flags() & kSpecular) total_integrated += fresnel_dielectric(wo.z, 1.5f);
   EXPECT_NEAR(total_sampled, total_integrated, 0.01) << what;
   EXPECT_LT(total_sampled, 1) << what;
+}
+
+// A conductor of normal-incidence reflectance r (eta = 1, k = 2 sqrt(r) / sqrt(1 - r)) under
+// a coating of index `eta`.
+CoatedConductorBxDF coated_metal(float eta, float coat_alpha, float metal_alpha, float r,
+                                 LayerSettings layer) {
+  float k = 2 * std::sqrt(r) / std::sqrt(1 - r);
+  return CoatedConductorBxDF(DielectricBxDF(eta, TrowbridgeReitz(coat_alpha, coat_alpha)),
+                             ConductorBxDF(TrowbridgeReitz(metal_alpha, metal_alpha), RGB(1),
+                                           RGB(k)),
+                             layer);
+}
+
+TEST(CoatedConductor, IndexMatchedThinCoatingIsTheConductor) {
+  // eta = 1 lets everything through the coating: f is the bare rough metal's.
+  CoatedConductorBxDF bxdf = coated_metal(1, 0, 0.3f, 0.7f, thin_layer());
+  ConductorBxDF metal(TrowbridgeReitz(0.3f, 0.3f), RGB(1), RGB(2 * std::sqrt(0.7f) / std::sqrt(0.3f)));
+  for (float to : {0.0f, 40.0f, 75.0f})
+    for (float ti : {5.0f, 35.0f, 70.0f}) {
+      Vec3 wo = direction_deg(to, 10), wi = direction_deg(ti, 170);
+      float expected = metal.f(wo, wi, TransportMode::Radiance).g;
+      EXPECT_NEAR(bxdf.f(wo, wi, TransportMode::Radiance).g, expected, 1e-4f * expected + 1e-6f)
+          << to << " " << ti;
+      EXPECT_TRUE(bxdf.f(wo, -wi, TransportMode::Radiance).is_black());
+    }
+  EXPECT_EQ(bxdf.flags(), unsigned(kReflection | kSpecular | kGlossy));
+}
+
+TEST(CoatedConductor, MirrorUnderClearCoatConservesEnergy) {
+  // A lossless mirror under a lossless smooth coating returns everything (but what the depth
+  // limit cuts off), at every angle.
+  CoatedConductorBxDF mirror = coated_metal(1.5f, 0, 0, 0.99999f, thin_layer(100));
+  for (float theta : {0.0f, 45.0f, 80.0f})
+    EXPECT_NEAR(sampled_albedo(mirror, direction_deg(theta), 50000), 1, 0.005) << theta;
+  // A grey mirror at normal incidence, where every bounce stays normal: the coat reflects
+  // F = 0.04, the rest bounces between the metal (r) and the coat's underside (F):
+  // F + (1 - F)^2 r / (1 - r F).
+  const double F = fresnel_dielectric(1, 1.5f), r = 0.5;
+  CoatedConductorBxDF grey = coated_metal(1.5f, 0, 0, float(r), thin_layer(100));
+  EXPECT_NEAR(sampled_albedo(grey, Vec3(0, 0, 1), 200000), F + sqr(1 - F) * r / (1 - r * F),
+              0.004);
+}
+
+TEST(CoatedConductor, SampledWeightsMatchEvaluation) {
+  LayerSettings medium;
+  medium.thickness = 0.1f;
+  medium.albedo = RGB(0.6f);
+  medium.g = 0.3f;
+  medium.samples = 2;
+  expect_sampling_matches_f(coated_metal(1.5f, 0, 0.3f, 0.8f, thin_layer()),
+                            direction_deg(30, 40), "smooth coating over a rough metal");
+  expect_sampling_matches_f(coated_metal(1.5f, 0.3f, 0.2f, 0.8f, thin_layer()),
+                            direction_deg(60, 40), "rough coating over a rough metal");
+  // Over a mirror the walk's exits are peaky, so f() is averaged over more walks.
+  LayerSettings walks = thin_layer();
+  walks.samples = 8;
+  expect_sampling_matches_f(coated_metal(1.5f, 0.5f, 0, 0.8f, walks), direction_deg(45, 40),
+                            "rough coating over a mirror");
+  expect_sampling_matches_f(coated_metal(1.5f, 0.3f, 0.4f, 0.6f, medium), direction_deg(20, 40),
+                            "rough coating over a scattering medium and a rough metal");
 }
 
 TEST(CoatedDiffuse, SampledWeightsMatchEvaluation) {
