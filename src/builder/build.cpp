@@ -132,6 +132,8 @@ void add_shape(const SceneDescription& d, const ShapeEntity& s, const NamedTextu
   for (auto& g : geometries) {
     Primitive prim{g, material.get(), {}, one_sided, alpha, material->has_bsdf(), s.loc};
     if (s.area_light >= 0 && lights) {
+      if (g->curves())  // pbrt-v4 cannot sample curves for lights either
+        throw_error(s.loc, "curves cannot be area lights");
       const SceneEntity& al = d.area_lights.at(s.area_light);
       float area = g->total_area();
       for (size_t i = 0; i < g->primitive_count(); ++i) {

@@ -16,6 +16,7 @@ namespace {
 
 static_assert(sizeof(Point3) == 3 * sizeof(float), "Embree reads positions as packed float3");
 static_assert(sizeof(int) == sizeof(unsigned), "Embree reads indices as uint3");
+static_assert(sizeof(CurveVertex) == 4 * sizeof(float), "Embree reads curve vertices as float4");
 
 // Embree's callbacks get the Primitive as their user pointer, and the ray in the space of the
 // geometry (instance space inside an instance), as Geometry expects it.
@@ -156,6 +157,25 @@ struct EmbreeScene::Impl {
     return scene;
   }
 
+  // The filters of natively intersected geometry (triangles, curves).
+  static void set_filters(RTCGeometry g, const Primitive& primitive) {
+    bool filtered = primitive.one_sided || primitive.alpha;
+    if (filtered) rtcSetGeometryIntersectFilterFunction(g, filter_hits);
+    if (!primitive.blocks_shadow_rays)
+      rtcSetGeometryOccludedFilterFunction(g, reject_hits);
+    else if (filtered)
+      rtcSetGeometryOccludedFilterFunction(g, filter_hits);
+  }
+
+  static RTCGeometryType curve_geometry_type(CurveSegments::Type type) {
+    switch (type) {
+      case CurveSegments::Type::Flat: return RTC_GEOMETRY_TYPE_FLAT_BEZIER_CURVE;
+      case CurveSegments::Type::Ribbon: return RTC_GEOMETRY_TYPE_NORMAL_ORIENTED_BEZIER_CURVE;
+      case CurveSegments::Type::Cylinder: return RTC_GEOMETRY_TYPE_ROUND_BEZIER_CURVE;
+    }
+    return RTC_GEOMETRY_TYPE_FLAT_BEZIER_CURVE;
+  }
+
   // `primitive` must stay where it is: Embree's callbacks keep its address.
   void attach(RTCScene scene, const Primitive& primitive, unsigned id) {
     const Geometry& geometry = *primitive.geometry;
@@ -171,12 +191,23 @@ struct EmbreeScene::Impl {
         std::memcpy(vertices, mesh->positions.data(), mesh->positions.size() * sizeof(Point3));
       rtcSetSharedGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
                                  mesh->indices.data(), 0, 3 * sizeof(int), count);
-      bool filtered = primitive.one_sided || primitive.alpha;
-      if (filtered) rtcSetGeometryIntersectFilterFunction(g, filter_hits);
-      if (!primitive.blocks_shadow_rays)
-        rtcSetGeometryOccludedFilterFunction(g, reject_hits);
-      else if (filtered)
-        rtcSetGeometryOccludedFilterFunction(g, filter_hits);
+      set_filters(g, primitive);
+    } else if (const CurveSegments* curves = geometry.curves()) {
+      g = rtcNewGeometry(device, curve_geometry_type(curves->type));
+      void* vertices = rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT4,
+                                               sizeof(CurveVertex), curves->vertices.size());
+      if (vertices)
+        std::memcpy(vertices, curves->vertices.data(),
+                    curves->vertices.size() * sizeof(CurveVertex));
+      if (!curves->normals.empty()) {
+        void* normals = rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_NORMAL, 0, RTC_FORMAT_FLOAT3,
+                                                sizeof(Normal3), curves->normals.size());
+        if (normals)
+          std::memcpy(normals, curves->normals.data(), curves->normals.size() * sizeof(Normal3));
+      }
+      rtcSetSharedGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT,
+                                 curves->first_vertex.data(), 0, sizeof(unsigned), count);
+      set_filters(g, primitive);
     } else {
       g = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_USER);
       rtcSetGeometryUserPrimitiveCount(g, unsigned(count));

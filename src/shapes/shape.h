@@ -38,6 +38,24 @@ struct TriangleMesh {
   size_t triangle_count() const { return indices.size() / 3; }
 };
 
+// World-space cubic Bézier curve segments: what Embree intersects natively for the curve
+// shape. Four control points per segment, each with the curve's radius there (Embree
+// interpolates it with the same basis); ribbons also have a normal per control point.
+struct CurveVertex {
+  Point3 p;
+  float radius;
+};
+struct CurveSegments {
+  enum class Type { Flat, Ribbon, Cylinder };
+  Type type = Type::Flat;
+  std::vector<CurveVertex> vertices;  // 4 per segment
+  std::vector<Normal3> normals;       // ribbons: 4 per segment
+  std::vector<unsigned> first_vertex;  // per segment: 4 * index, Embree's index buffer
+  std::vector<Point2> u_range;         // per segment: pbrt-v4's curve parameter at its ends
+  bool reverse_orientation = false;
+  size_t segment_count() const { return first_vertex.size(); }
+};
+
 // The hit parameters Embree reports: for triangles (u, v) are barycentrics of vertices 1 and
 // 2; for analytic geometry they are whatever its intersect() wrote.
 struct PrimitiveHit {
@@ -52,8 +70,11 @@ class Geometry {
   virtual Bounds3 bounds() const = 0;  // world space (object space inside ObjectBegin)
 
   // Triangle geometry returns its mesh and Embree intersects it natively; analytic geometry
-  // returns null and implements intersect() (called by Embree's user-geometry callback).
+  // returns null (here and from curves()) and implements intersect() (called by Embree's
+  // user-geometry callback).
   virtual const TriangleMesh* mesh() const { return nullptr; }
+  // Curve geometry returns its segments and Embree intersects them natively too.
+  virtual const CurveSegments* curves() const { return nullptr; }
   virtual std::optional<PrimitiveHit> intersect(int prim, const Ray& ray, float tmin) const;
   virtual Bounds3 primitive_bounds(int prim) const;
 
