@@ -25,6 +25,16 @@ LayerSettings thin_layer(int max_depth = 10) {
   return layer;
 }
 
+// A coating 0.1 mean free paths thick over a forward-scattering medium of albedo 0.6.
+LayerSettings scattering_layer() {
+  LayerSettings layer;
+  layer.thickness = 0.1f;
+  layer.albedo = RGB(0.6f);
+  layer.g = 0.3f;
+  layer.samples = 2;
+  return layer;
+}
+
 // The albedo from sample_f() path weights (specular reflection included).
 double sampled_albedo(const BxDF& bxdf, const Vec3& wo, int n) {
   PCG32 rng(9, 9);
@@ -153,11 +163,7 @@ TEST(CoatedConductor, MirrorUnderClearCoatConservesEnergy) {
 }
 
 TEST(CoatedConductor, SampledWeightsMatchEvaluation) {
-  LayerSettings medium;
-  medium.thickness = 0.1f;
-  medium.albedo = RGB(0.6f);
-  medium.g = 0.3f;
-  medium.samples = 2;
+  LayerSettings medium = scattering_layer();
   expect_sampling_matches_f(coated_metal(1.5f, 0, 0.3f, 0.8f, thin_layer()),
                             direction_deg(30, 40), "smooth coating over a rough metal");
   expect_sampling_matches_f(coated_metal(1.5f, 0.3f, 0.2f, 0.8f, thin_layer()),
@@ -172,11 +178,7 @@ TEST(CoatedConductor, SampledWeightsMatchEvaluation) {
 }
 
 TEST(CoatedDiffuse, SampledWeightsMatchEvaluation) {
-  LayerSettings medium;
-  medium.thickness = 0.1f;
-  medium.albedo = RGB(0.6f);
-  medium.g = 0.3f;
-  medium.samples = 2;
+  LayerSettings medium = scattering_layer();
   expect_sampling_matches_f(coated(1.5f, 0, 0.7f, thin_layer()), direction_deg(30, 40),
                             "smooth coating");
   expect_sampling_matches_f(coated(1.5f, 0.3f, 0.7f, thin_layer()), direction_deg(60, 40),
