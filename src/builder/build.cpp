@@ -2,8 +2,10 @@
 
 #include <set>
 
+#include "cameras/motion_camera.h"
 #include "core/memory.h"
 #include "materials/albedo.h"
+#include "shapes/moving_mesh_geometry.h"
 #include "shapes/shape.h"
 #include "textures/texture.h"
 
@@ -120,14 +122,39 @@ std::shared_ptr<const Texture> shape_alpha(const ShapeEntity& s, const NamedText
   return alpha;
 }
 
+// A shape under an animated transform: its geometries at both transforms, paired into moving
+// meshes where they are triangle meshes; other geometry keeps its start (with a warning).
+std::vector<std::shared_ptr<Geometry>> moving(const ShapeEntity& s, ShapeContext ctx,
+                                              std::vector<std::shared_ptr<Geometry>> start) {
+  ctx.object_to_world = s.object_to_world_end;
+  auto end = shape_registry().create(s.name, s.params, ctx, s.loc);
+  bool warned = false;
+  for (size_t i = 0; i < start.size() && i < end.size(); ++i) {
+    if (start[i]->mesh() && end[i]->mesh()) {
+      start[i] = std::make_shared<MovingMeshGeometry>(start[i], end[i]);
+    } else if (!warned) {
+      warn(s.loc, "animated transforms move only triangle meshes (and the camera): this {} "
+                  "keeps its start transform", s.name);
+      warned = true;
+    }
+  }
+  return start;
+}
+
 // Creates a shape's geometries and, for emitters, one area light per primitive.
 void add_shape(const SceneDescription& d, const ShapeEntity& s, const NamedTextures& textures,
                MaterialTable& materials, std::vector<Primitive>& out,
-               std::vector<std::shared_ptr<Light>>* lights) {
+               std::vector<std::shared_ptr<Light>>* lights, bool* any_moving) {
   ShapeContext ctx{s.object_to_world, s.reverse_orientation, d.search_directory, s.loc};
   bool one_sided = shape_is_one_sided(s.params);
   std::shared_ptr<const Texture> alpha = shape_alpha(s, textures);
   auto geometries = shape_registry().create(s.name, s.params, ctx, s.loc);
+  if (!(s.object_to_world.matrix() == s.object_to_world_end.matrix())) {
+    if (s.area_light >= 0 && lights)
+      throw_error(s.loc, "area lights under an animated transform are not supported");
+    geometries = moving(s, ctx, std::move(geometries));
+    for (const auto& g : geometries) *any_moving |= g->end_mesh() != nullptr;
+  }
   auto material = materials.for_shape(s.material);
   for (auto& g : geometries) {
     Primitive prim{g, material.get(), {}, one_sided, alpha, material->has_bsdf(), s.loc};
@@ -158,7 +185,9 @@ BuiltScene build_scene(const SceneDescription& d) {
   materials.create_all();
 
   std::vector<Primitive> world;
-  for (const ShapeEntity& s : d.shapes) add_shape(d, s, textures, materials, world, &scene.lights);
+  bool any_moving = false;
+  for (const ShapeEntity& s : d.shapes)
+    add_shape(d, s, textures, materials, world, &scene.lights, &any_moving);
 
   std::map<std::string, std::vector<Primitive>> instances;
   for (const auto& [name, def] : d.instances) {
@@ -166,7 +195,7 @@ BuiltScene build_scene(const SceneDescription& d) {
     for (const ShapeEntity& s : def.shapes) {
       if (s.area_light >= 0)
         warn(s.loc, "area lights inside ObjectBegin are not supported; the shape does not emit");
-      add_shape(d, s, textures, materials, prims, nullptr);
+      add_shape(d, s, textures, materials, prims, nullptr, &any_moving);
     }
   }
   std::vector<InstancePlacement> placements;
@@ -204,9 +233,23 @@ BuiltScene build_scene(const SceneDescription& d) {
                                           FilterContext{}, d.filter.loc);
   scene.film = film_registry().create(name_or(d.film, kDefaultFilm), d.film.params,
                                       FilmContext{scene.filter}, d.film.loc);
+  // In an animated scene the camera samples ray times (MotionCamera); a moving one places its
+  // camera-space rays itself, so the plugin gets the identity.
+  const CameraEntity& c = d.camera;
+  bool camera_moves = !(c.camera_to_world.matrix() == c.camera_to_world_end.matrix());
+  scene.animated = camera_moves || any_moving;
   scene.camera = camera_registry().create(
-      name_or(d.camera, kDefaultCamera), d.camera.params,
-      CameraContext{d.camera.camera_to_world, scene.film->full_resolution()}, d.camera.loc);
+      name_or(c, kDefaultCamera), c.params,
+      CameraContext{camera_moves ? Transform() : c.camera_to_world,
+                    scene.film->full_resolution()},
+      c.loc);
+  if (scene.animated) {
+    Shutter shutter{c.params.get_float("shutteropen", 0), c.params.get_float("shutterclose", 1)};
+    scene.camera = std::make_shared<MotionCamera>(
+        scene.camera, shutter, TransformTimes{d.transform_start_time, d.transform_end_time},
+        camera_moves ? c.camera_to_world : Transform(),
+        camera_moves ? c.camera_to_world_end : Transform());
+  }
   scene.sampler = sampler_registry().create(name_or(d.sampler, kDefaultSampler), d.sampler.params,
                                             SamplerContext{scene.film->full_resolution()},
                                             d.sampler.loc);

@@ -8,21 +8,16 @@ CameraRegistry& camera_registry() {
 }
 
 std::vector<ParamSpec> shutter_param_specs() {
-  return {{"shutteropen", "float", "0", "ignored: entropic renders no motion blur"},
-          {"shutterclose", "float", "1", "ignored: entropic renders no motion blur"}};
+  return {{"shutteropen", "float", "0", "time the shutter opens (motion blur)"},
+          {"shutterclose", "float", "1", "time the shutter closes"}};
 }
 
-void read_shutter_params(const ParamDict& params) {
-  struct Shutter {
-    const char* name;
-    float default_value;
-  };
-  for (Shutter s : {Shutter{"shutteropen", 0}, Shutter{"shutterclose", 1}}) {
-    if (const Parameter* p = params.find(s.name)) {
-      params.get_float(s.name, s.default_value);  // validates the type and marks it used
-      warn(p->loc, "'{}' is ignored: entropic renders no motion blur", s.name);
-    }
-  }
+Shutter read_shutter_params(const ParamDict& params) {
+  Shutter s{params.get_float("shutteropen", 0), params.get_float("shutterclose", 1)};
+  if (s.close < s.open)
+    throw_error(params.find("shutterclose")->loc,
+                "\"shutterclose\" ({}) is before \"shutteropen\" ({})", s.close, s.open);
+  return s;
 }
 
 }  // namespace entropic

@@ -14,6 +14,7 @@ namespace entropic {
 struct CameraSample {
   Point2 p_film;  // raster space: (0,0) top-left corner of the full image, pixel centres at +0.5
   Point2 p_lens;  // [0,1)^2
+  float time = 0;  // [0,1): where in the shutter interval (sampled only for animated scenes)
 };
 
 class Camera {
@@ -31,9 +32,12 @@ struct CameraContext {
 using CameraRegistry = Registry<std::shared_ptr<const Camera>, CameraContext>;
 CameraRegistry& camera_registry();
 
-// pbrt-v4's "shutteropen" and "shutterclose", which every camera takes: accepted, and a warning
-// when given, since entropic renders no motion blur.
+// pbrt-v4's "shutteropen" and "shutterclose", which every camera takes. The camera plugins
+// check them; the scene builder's MotionCamera (cameras/motion_camera.h) uses them.
+struct Shutter {
+  float open = 0, close = 1;
+};
 std::vector<ParamSpec> shutter_param_specs();
-void read_shutter_params(const ParamDict& params);
+Shutter read_shutter_params(const ParamDict& params);
 
 }  // namespace entropic

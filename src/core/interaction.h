@@ -14,6 +14,9 @@ struct Ray {
   Point3 o;
   Vec3 d;
   float tmax = kInfinity;
+  // Where in the shutter interval the ray travels, in [0, 1] from the transforms' start time
+  // to their end time (TransformTimes): what animated geometry is interpolated by.
+  float time = 0;
   Point3 at(float t) const { return o + d * t; }
 };
 
@@ -28,6 +31,7 @@ struct SurfaceInteraction {
   Normal3 dndu, dndv;
   Point2 uv;
   Vec3 wo;               // unit direction back towards the ray origin
+  float time = 0;        // the ray's time, which rays leaving the surface keep
   const Material* material = nullptr;   // null only for surfaces with no material at all
   const Light* area_light = nullptr;    // the emitter of this primitive, if it has one
   // Which primitive was hit: the index of its geometry among the scene's world primitives
@@ -38,13 +42,13 @@ struct SurfaceInteraction {
   // A ray leaving the surface towards `w`, offset along the geometric normal so that it does
   // not hit the surface it starts on. The offset scales with the magnitude of the position.
   Ray spawn_ray(const Vec3& w) const {
-    return Ray{offset_origin(w), w, kInfinity};
+    return Ray{offset_origin(w), w, kInfinity, time};
   }
   // A ray from this point to `target`, stopping just short of it (for shadow rays).
   Ray spawn_ray_to(const Point3& target) const {
     Point3 o = offset_origin(target - p);
     Vec3 d = target - o;
-    return Ray{o, d, 1 - kShadowEpsilon};
+    return Ray{o, d, 1 - kShadowEpsilon, time};
   }
   Point3 offset_origin(const Vec3& w) const {
     float scale = kOffsetScale * std::max(1.0f, max_component(abs(p)));

@@ -187,6 +187,7 @@ class AdaptiveRenderer {
 CriterionSample AdaptiveRenderer::shade(Worker& w, Point2 p_film) const {
   Sampler& sampler = *w.sampler;
   CameraSample cs{p_film, sampler.get_2d()};
+  if (scene_.animated) cs.time = sampler.get_1d();
   CriterionSample s;
   s.color = RGB(0);
   FirstHit hit;

@@ -53,6 +53,7 @@ RenderStats RayIntegrator::render(Scene& scene, const RenderOptions& options) {
           sampler.start_pixel_sample(pixel, i);
           FilterSample fs = filter.sample(sampler.get_pixel_2d());
           CameraSample cs{Point2(x + 0.5f + fs.p.x, y + 0.5f + fs.p.y), sampler.get_2d()};
+          if (scene.animated) cs.time = sampler.get_1d();
           RGB L(0);
           if (auto ray = camera.generate_ray(cs))
             L = Li(scene, *ray, sampler, st.scratch, st.counters, nullptr);

@@ -87,10 +87,11 @@ void SceneBuilder::require_world(const char* directive, const FileLoc& loc) cons
 
 void SceneBuilder::camera(const std::string& name, ParamDict params, FileLoc loc) {
   require_options("Camera", loc);
-  Transform camera_to_world = state_.ctm.inverse();
-  if (!is_finite(camera_to_world.matrix()))
+  Transform camera_to_world = state_.ctm.inverse(), camera_to_world_end = state_.ctm_end.inverse();
+  if (!is_finite(camera_to_world.matrix()) || !is_finite(camera_to_world_end.matrix()))
     throw_error(loc, "the camera transformation (the CTM at Camera) is singular");
-  scene_.camera = CameraEntity{{name, std::move(params), loc}, camera_to_world};
+  scene_.camera = CameraEntity{{name, std::move(params), loc}, camera_to_world,
+                               camera_to_world_end};
   // pbrt-v4 names the camera's space for CoordSysTransform "camera".
   coordinate_systems_["camera"] = camera_to_world;
 }
@@ -146,51 +147,63 @@ void SceneBuilder::world_begin(FileLoc loc) {
                 pushed_.back().loc.to_string());
   in_world_ = true;
   scene_.world_begin = loc;
-  state_.ctm = Transform();
+  state_.ctm = state_.ctm_end = Transform();
   state_.active = ActiveTransformKind::All;
   coordinate_systems_["world"] = Transform();
 }
 
 // ---- Transformations ---------------------------------------------------------------------
 
-// entropic renders no motion blur, so only the start transformation is kept.
+// pbrt-v4 keeps two CTMs, at TransformTimes' start and end; ActiveTransform picks which ones
+// the transformation directives change.
+void SceneBuilder::update_ctm(const std::function<Transform(const Transform&)>& f,
+                              const FileLoc& loc) {
+  auto checked = [&](const Transform& ctm) {
+    // A singular matrix that flattens is accepted, as in pbrt-v4; one that overflows, or
+    // that collapses everything to a point, can only give NaN geometry.
+    const auto& a = ctm.matrix().m;
+    bool collapses = true;
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) collapses = collapses && a[i][j] == 0;
+    if (!ctm.matrix().is_finite())
+      throw_error(loc, "this transformation makes the current transformation matrix overflow "
+                       "the float range");
+    if (collapses)
+      throw_error(loc, "this transformation collapses everything to one point (a zero scale)");
+    return ctm;
+  };
+  if (state_.active != ActiveTransformKind::EndTime) state_.ctm = checked(f(state_.ctm));
+  if (state_.active != ActiveTransformKind::StartTime) state_.ctm_end = checked(f(state_.ctm_end));
+}
+
 void SceneBuilder::set_ctm(const Transform& ctm, const FileLoc& loc) {
-  if (state_.active == ActiveTransformKind::EndTime) {
-    if (!warned_end_time_)
-      warn(loc,
-           "motion blur is not rendered: transformations under ActiveTransform EndTime "
-           "are ignored");
-    warned_end_time_ = true;
-    return;
-  }
-  // A singular matrix that flattens is accepted, as in pbrt-v4; one that overflows, or that
-  // collapses everything to a point, can only give NaN geometry.
-  const auto& a = ctm.matrix().m;
-  bool collapses = true;
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) collapses = collapses && a[i][j] == 0;
-  if (!ctm.matrix().is_finite())
-    throw_error(loc, "this transformation makes the current transformation matrix overflow "
-                     "the float range");
-  if (collapses)
-    throw_error(loc, "this transformation collapses everything to one point (a zero scale)");
-  state_.ctm = ctm;
+  update_ctm([&](const Transform&) { return ctm; }, loc);
+}
+
+void SceneBuilder::post_multiply(const Transform& t, const FileLoc& loc) {
+  update_ctm([&](const Transform& ctm) { return ctm * t; }, loc);
+}
+
+void SceneBuilder::warn_not_animated(const char* what, const FileLoc& loc) {
+  if (!warned_not_animated_)
+    warn(loc, "animated transforms move only the camera and triangle meshes: this {} keeps "
+              "its start transform", what);
+  warned_not_animated_ = true;
 }
 
 void SceneBuilder::identity(FileLoc loc) { set_ctm(Transform(), loc); }
 
 void SceneBuilder::translate(double dx, double dy, double dz, FileLoc loc) {
-  set_ctm(state_.ctm * Transform::translate(Vec3(float(dx), float(dy), float(dz))), loc);
+  post_multiply(Transform::translate(Vec3(float(dx), float(dy), float(dz))), loc);
 }
 
 void SceneBuilder::scale(double sx, double sy, double sz, FileLoc loc) {
-  set_ctm(state_.ctm * Transform::scale(float(sx), float(sy), float(sz)), loc);
+  post_multiply(Transform::scale(float(sx), float(sy), float(sz)), loc);
 }
 
 void SceneBuilder::rotate(double degrees, double ax, double ay, double az, FileLoc loc) {
   if (ax == 0 && ay == 0 && az == 0) throw_error(loc, "Rotate needs a non-zero axis");
-  set_ctm(state_.ctm * Transform::rotate(float(degrees), Vec3(float(ax), float(ay), float(az))),
-          loc);
+  post_multiply(Transform::rotate(float(degrees), Vec3(float(ax), float(ay), float(az))), loc);
 }
 
 void SceneBuilder::look_at(double ex, double ey, double ez, double lx, double ly, double lz,
@@ -203,7 +216,7 @@ void SceneBuilder::look_at(double ex, double ey, double ez, double lx, double ly
   } catch (const std::invalid_argument& e) {
     throw_error(loc, "{}", e.what());
   }
-  set_ctm(state_.ctm * look, loc);
+  post_multiply(look, loc);
 }
 
 void SceneBuilder::transform(const std::array<double, 16>& m, FileLoc loc) {
@@ -211,7 +224,7 @@ void SceneBuilder::transform(const std::array<double, 16>& m, FileLoc loc) {
 }
 
 void SceneBuilder::concat_transform(const std::array<double, 16>& m, FileLoc loc) {
-  set_ctm(state_.ctm * transform_from_matrix(matrix_from_columns(m)), loc);
+  post_multiply(transform_from_matrix(matrix_from_columns(m)), loc);
 }
 
 void SceneBuilder::coordinate_system(const std::string& name, FileLoc) {
@@ -258,6 +271,7 @@ void SceneBuilder::pop_state(BlockKind kind, const char* directive, const FileLo
                 top.loc.to_string());
   if (kind == BlockKind::Transform) {
     state_.ctm = top.state.ctm;
+    state_.ctm_end = top.state.ctm_end;
     state_.active = top.state.active;
   } else {
     state_ = std::move(top.state);
@@ -355,6 +369,7 @@ void SceneBuilder::shape(const std::string& name, ParamDict params, FileLoc loc)
   require_world("Shape", loc);
   ShapeEntity s{{name, with_defaults(std::move(params), state_.shape_defaults), loc},
                 state_.ctm,
+                state_.ctm_end,
                 state_.reverse_orientation,
                 state_.material,
                 -1};
@@ -372,6 +387,7 @@ void SceneBuilder::shape(const std::string& name, ParamDict params, FileLoc loc)
 
 void SceneBuilder::light_source(const std::string& name, ParamDict params, FileLoc loc) {
   require_world("LightSource", loc);
+  if (state_.animated()) warn_not_animated("light", loc);
   scene_.lights.push_back(LightEntity{
       {name, with_defaults(std::move(params), state_.light_defaults), loc}, state_.ctm});
 }
@@ -410,6 +426,7 @@ void SceneBuilder::object_instance(const std::string& name, FileLoc loc) {
     throw_error(loc, "ObjectInstance inside the definition of object '{}' (begun at {})",
                 open_instance_->name, open_instance_->loc.to_string());
   // Whether `name` exists is checked at the end: pbrt-v4 allows instancing before defining.
+  if (state_.animated()) warn_not_animated("object instance", loc);
   scene_.instance_uses.push_back(InstanceUse{name, state_.ctm, loc});
 }
 

@@ -3,6 +3,7 @@
 // reverse orientation, per-kind default parameters (Attribute) and the attribute stack.
 #pragma once
 
+#include <functional>
 #include <map>
 #include <set>
 #include <utility>
@@ -72,8 +73,9 @@ class SceneBuilder : public ParserTarget {
  private:
   // What AttributeBegin saves and AttributeEnd restores.
   struct GraphicsState {
-    Transform ctm;
+    Transform ctm, ctm_end;  // the transforms at TransformTimes' start and end
     ActiveTransformKind active = ActiveTransformKind::All;
+    bool animated() const { return !(ctm.matrix() == ctm_end.matrix()); }
     bool reverse_orientation = false;
     MaterialRef material;
     int area_light = -1;
@@ -92,7 +94,12 @@ class SceneBuilder : public ParserTarget {
   static const char* closer(BlockKind kind);
   void require_options(const char* directive, const FileLoc& loc) const;
   void require_world(const char* directive, const FileLoc& loc) const;
+  // Set or post-multiply the CTMs that ActiveTransform selects.
   void set_ctm(const Transform& ctm, const FileLoc& loc);
+  void post_multiply(const Transform& t, const FileLoc& loc);
+  void update_ctm(const std::function<Transform(const Transform&)>& f, const FileLoc& loc);
+  // Warns (once) that what is placed at `loc` ignores its animated transform.
+  void warn_not_animated(const char* what, const FileLoc& loc);
   void pop_state(BlockKind kind, const char* directive, const FileLoc& loc);
   [[noreturn]] static void report_unclosed(const PushedState& open);
   void check_references() const;
@@ -106,7 +113,7 @@ class SceneBuilder : public ParserTarget {
   InstanceDefinition* open_instance_ = nullptr;           // between ObjectBegin and ObjectEnd
   std::set<std::pair<bool, std::string>> texture_names_;  // (is_float, name)
   std::map<std::string, FileLoc> media_;
-  bool warned_end_time_ = false;
+  bool warned_not_animated_ = false;
 };
 
 // Parses a scene file (and what it includes) into its description; `options` go to the

@@ -19,7 +19,8 @@ struct SceneEntity {
 };
 
 struct CameraEntity : SceneEntity {
-  Transform camera_to_world;  // inverse of the CTM at the Camera directive
+  Transform camera_to_world;      // inverse of the CTM at the Camera directive
+  Transform camera_to_world_end;  // the same at TransformTimes' end (a moving camera)
 };
 
 struct LightEntity : SceneEntity {
@@ -45,6 +46,7 @@ struct MaterialRef {
 
 struct ShapeEntity : SceneEntity {
   Transform object_to_world;
+  Transform object_to_world_end;  // at TransformTimes' end: differs for a moving shape
   bool reverse_orientation = false;
   MaterialRef material;
   int area_light = -1;  // into SceneDescription::area_lights
@@ -71,7 +73,7 @@ struct SceneDescription {
   // entropic's --diffuse-only: every material becomes Lambertian with its albedo (the scene as
   // the radiosity integrator sees it, for path-traced references of radiosity).
   bool diffuse_only = false;
-  // TransformTimes: stored, but entropic renders no motion blur (only the start transform).
+  // TransformTimes: when the start and end CTMs apply (the cameras' shutter is in these units).
   double transform_start_time = 0, transform_end_time = 1;
 
   std::vector<TextureEntity> textures;  // in declaration order (later ones may use earlier ones)

@@ -25,7 +25,7 @@ const Primitive& primitive_of(void* user) { return *static_cast<const Primitive*
 Ray ray_from(RTCRayN* rays, unsigned n, unsigned i) {
   return Ray{{RTCRayN_org_x(rays, n, i), RTCRayN_org_y(rays, n, i), RTCRayN_org_z(rays, n, i)},
              {RTCRayN_dir_x(rays, n, i), RTCRayN_dir_y(rays, n, i), RTCRayN_dir_z(rays, n, i)},
-             RTCRayN_tfar(rays, n, i)};
+             RTCRayN_tfar(rays, n, i), RTCRayN_time(rays, n, i)};
 }
 
 // Whether a hit does not count: the back of a one-sided surface, or cut out by alpha.
@@ -189,6 +189,13 @@ struct EmbreeScene::Impl {
                                                sizeof(Point3), mesh->positions.size());
       if (vertices)
         std::memcpy(vertices, mesh->positions.data(), mesh->positions.size() * sizeof(Point3));
+      if (const TriangleMesh* end = geometry.end_mesh()) {
+        rtcSetGeometryTimeStepCount(g, 2);
+        void* moved = rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 1, RTC_FORMAT_FLOAT3,
+                                              sizeof(Point3), end->positions.size());
+        if (moved)
+          std::memcpy(moved, end->positions.data(), end->positions.size() * sizeof(Point3));
+      }
       rtcSetSharedGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
                                  mesh->indices.data(), 0, 3 * sizeof(int), count);
       set_filters(g, primitive);
@@ -299,7 +306,7 @@ std::optional<SurfaceInteraction> EmbreeScene::intersect(const Ray& ray) const {
   rh.ray.dir_z = ray.d.z;
   rh.ray.tnear = 0;  // rays leave surfaces already offset (SurfaceInteraction::spawn_ray)
   rh.ray.tfar = ray.tmax;
-  rh.ray.time = 0;
+  rh.ray.time = ray.time;
   rh.ray.mask = ~0u;
   rh.ray.id = 0;
   rh.ray.flags = 0;
@@ -323,7 +330,7 @@ std::optional<SurfaceInteraction> EmbreeScene::intersect(const Ray& ray) const {
     primitive = &placement.definition->primitives[rh.hit.geomID];
     const Transform& to_world = placement.instance_to_world;
     Transform to_instance = to_world.inverse();
-    Ray local{to_instance.point(ray.o), to_instance.vector(ray.d), ray.tmax};
+    Ray local{to_instance.point(ray.o), to_instance.vector(ray.d), ray.tmax, ray.time};
     si = primitive->geometry->interaction(prim, local, hit);
     si.p = to_world.point(si.p);
     si.n = normalize(to_world.normal(si.n));
@@ -335,6 +342,7 @@ std::optional<SurfaceInteraction> EmbreeScene::intersect(const Ray& ray) const {
   }
   si.t = hit.t;
   si.wo = -normalize(ray.d);
+  si.time = ray.time;
   si.geometry_index = rh.hit.geomID;
   si.primitive_index = rh.hit.primID;
   si.material = primitive->material;
@@ -354,7 +362,7 @@ bool EmbreeScene::occluded(const Ray& ray) const {
   r.dir_z = ray.d.z;
   r.tnear = 0;
   r.tfar = ray.tmax;
-  r.time = 0;
+  r.time = ray.time;
   r.mask = ~0u;
   r.id = 0;
   r.flags = 0;

@@ -26,6 +26,9 @@ struct Scene {
   std::vector<const Light*> infinite_lights;      // those whose Le() rays see on escaping
   std::vector<std::shared_ptr<const Material>> materials;  // owners of what hits point to
   std::unique_ptr<EmbreeScene> geometry;
+  // Something moves (a mesh or the camera): camera samples then take a time, one more
+  // sampler dimension (static scenes keep their samples as they were).
+  bool animated = false;
 
   std::optional<SurfaceInteraction> intersect(const Ray& ray) const { return geometry->intersect(ray); }
   bool occluded(const Ray& ray) const { return geometry->occluded(ray); }

@@ -46,6 +46,7 @@ SurfaceInteraction surface_interaction(const Ray& ray, float t, const Point3& p,
     si.dpdv = cross(si.n, si.dpdu);
   si.uv = uv;
   si.wo = -normalize(ray.d);
+  si.time = ray.time;
   return si;
 }
 
