@@ -128,14 +128,24 @@ TEST(PerspectiveCamera, RejectsMalformedScreenWindowAndLens) {
       SceneError);
 }
 
-TEST(PerspectiveCamera, ShutterTimesAreAcceptedWithAWarning) {
+TEST(PerspectiveCamera, ShutterTimesAreReadAndChecked) {
   testing::internal::CaptureStderr();
   make_camera("perspective", {number_param(ParamType::Float, "shutterclose", {0.5}, 9)}, {10, 10});
-  std::string err = testing::internal::GetCapturedStderr();
-  EXPECT_NE(err.find("s.pbrt:9:5: warning: 'shutterclose' is ignored: entropic renders no motion "
-                     "blur"),
-            std::string::npos)
-      << err;
+  EXPECT_EQ(testing::internal::GetCapturedStderr(), "");
+  ParamDict shutter({number_param(ParamType::Float, "shutteropen", {0.25}, 3),
+                     number_param(ParamType::Float, "shutterclose", {0.75}, 4)});
+  Shutter s = read_shutter_params(shutter);
+  EXPECT_EQ(s.open, 0.25f);
+  EXPECT_EQ(s.close, 0.75f);
+  try {
+    make_camera("perspective",
+                {number_param(ParamType::Float, "shutteropen", {0.5}, 3),
+                 number_param(ParamType::Float, "shutterclose", {0.25}, 4)},
+                {10, 10});
+    ADD_FAILURE() << "no error";
+  } catch (const SceneError& e) {
+    EXPECT_STREQ(e.what(), "s.pbrt:4:5: error: \"shutterclose\" (0.25) is before \"shutteropen\" (0.5)");
+  }
 }
 
 TEST(OrthographicCamera, RaysAreParallelAndSpanTheScreenWindow) {

@@ -142,7 +142,7 @@ TEST(SceneBuilder, UnknownCoordinateSystemWarnsAndKeepsTheCtm) {
   expect_point(s.shapes[0].object_to_world, {0, 0, 0}, {1, 0, 0});
 }
 
-TEST(SceneBuilder, ActiveTransformKeepsOnlyTheStartTransform) {
+TEST(SceneBuilder, ActiveTransformSelectsTheStartOrEndTransform) {
   testing::internal::CaptureStderr();
   SceneDescription s = build(
       "WorldBegin\n"
@@ -153,11 +153,11 @@ TEST(SceneBuilder, ActiveTransformKeepsOnlyTheStartTransform) {
       "ActiveTransform EndTime Translate 0 0 9\n"
       "Shape \"b\"\n",
       "motion.pbrt");
-  EXPECT_EQ(testing::internal::GetCapturedStderr(),
-            "motion.pbrt:2:25: warning: motion blur is not rendered: transformations under "
-            "ActiveTransform EndTime are ignored\n");  // once
+  EXPECT_EQ(testing::internal::GetCapturedStderr(), "");
   expect_point(s.shapes[0].object_to_world, {0, 0, 0}, {1, 1, 0});
+  expect_point(s.shapes[0].object_to_world_end, {0, 0, 0}, {0, 1, 0});
   expect_point(s.shapes[1].object_to_world, {0, 0, 0}, {1, 1, 0});
+  expect_point(s.shapes[1].object_to_world_end, {0, 0, 0}, {0, 1, 9});
 }
 
 // ---- Graphics state ----------------------------------------------------------------------
