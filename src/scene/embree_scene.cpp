@@ -16,6 +16,7 @@ namespace {
 
 static_assert(sizeof(Point3) == 3 * sizeof(float), "Embree reads positions as packed float3");
 static_assert(sizeof(int) == sizeof(unsigned), "Embree reads indices as uint3");
+static_assert(sizeof(CurveVertex) == 4 * sizeof(float), "Embree reads curve vertices as float4");
 
 // Embree's callbacks get the Primitive as their user pointer, and the ray in the space of the
 // geometry (instance space inside an instance), as Geometry expects it.
@@ -24,7 +25,7 @@ const Primitive& primitive_of(void* user) { return *static_cast<const Primitive*
 Ray ray_from(RTCRayN* rays, unsigned n, unsigned i) {
   return Ray{{RTCRayN_org_x(rays, n, i), RTCRayN_org_y(rays, n, i), RTCRayN_org_z(rays, n, i)},
              {RTCRayN_dir_x(rays, n, i), RTCRayN_dir_y(rays, n, i), RTCRayN_dir_z(rays, n, i)},
-             RTCRayN_tfar(rays, n, i)};
+             RTCRayN_tfar(rays, n, i), RTCRayN_time(rays, n, i)};
 }
 
 // Whether a hit does not count: the back of a one-sided surface, or cut out by alpha.
@@ -156,6 +157,25 @@ struct EmbreeScene::Impl {
     return scene;
   }
 
+  // The filters of natively intersected geometry (triangles, curves).
+  static void set_filters(RTCGeometry g, const Primitive& primitive) {
+    bool filtered = primitive.one_sided || primitive.alpha;
+    if (filtered) rtcSetGeometryIntersectFilterFunction(g, filter_hits);
+    if (!primitive.blocks_shadow_rays)
+      rtcSetGeometryOccludedFilterFunction(g, reject_hits);
+    else if (filtered)
+      rtcSetGeometryOccludedFilterFunction(g, filter_hits);
+  }
+
+  static RTCGeometryType curve_geometry_type(CurveSegments::Type type) {
+    switch (type) {
+      case CurveSegments::Type::Flat: return RTC_GEOMETRY_TYPE_FLAT_BEZIER_CURVE;
+      case CurveSegments::Type::Ribbon: return RTC_GEOMETRY_TYPE_NORMAL_ORIENTED_BEZIER_CURVE;
+      case CurveSegments::Type::Cylinder: return RTC_GEOMETRY_TYPE_ROUND_BEZIER_CURVE;
+    }
+    return RTC_GEOMETRY_TYPE_FLAT_BEZIER_CURVE;
+  }
+
   // `primitive` must stay where it is: Embree's callbacks keep its address.
   void attach(RTCScene scene, const Primitive& primitive, unsigned id) {
     const Geometry& geometry = *primitive.geometry;
@@ -169,14 +189,32 @@ struct EmbreeScene::Impl {
                                                sizeof(Point3), mesh->positions.size());
       if (vertices)
         std::memcpy(vertices, mesh->positions.data(), mesh->positions.size() * sizeof(Point3));
+      if (const TriangleMesh* end = geometry.end_mesh()) {
+        rtcSetGeometryTimeStepCount(g, 2);
+        void* moved = rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 1, RTC_FORMAT_FLOAT3,
+                                              sizeof(Point3), end->positions.size());
+        if (moved)
+          std::memcpy(moved, end->positions.data(), end->positions.size() * sizeof(Point3));
+      }
       rtcSetSharedGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
                                  mesh->indices.data(), 0, 3 * sizeof(int), count);
-      bool filtered = primitive.one_sided || primitive.alpha;
-      if (filtered) rtcSetGeometryIntersectFilterFunction(g, filter_hits);
-      if (!primitive.blocks_shadow_rays)
-        rtcSetGeometryOccludedFilterFunction(g, reject_hits);
-      else if (filtered)
-        rtcSetGeometryOccludedFilterFunction(g, filter_hits);
+      set_filters(g, primitive);
+    } else if (const CurveSegments* curves = geometry.curves()) {
+      g = rtcNewGeometry(device, curve_geometry_type(curves->type));
+      void* vertices = rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT4,
+                                               sizeof(CurveVertex), curves->vertices.size());
+      if (vertices)
+        std::memcpy(vertices, curves->vertices.data(),
+                    curves->vertices.size() * sizeof(CurveVertex));
+      if (!curves->normals.empty()) {
+        void* normals = rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_NORMAL, 0, RTC_FORMAT_FLOAT3,
+                                                sizeof(Normal3), curves->normals.size());
+        if (normals)
+          std::memcpy(normals, curves->normals.data(), curves->normals.size() * sizeof(Normal3));
+      }
+      rtcSetSharedGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT,
+                                 curves->first_vertex.data(), 0, sizeof(unsigned), count);
+      set_filters(g, primitive);
     } else {
       g = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_USER);
       rtcSetGeometryUserPrimitiveCount(g, unsigned(count));
@@ -268,7 +306,7 @@ std::optional<SurfaceInteraction> EmbreeScene::intersect(const Ray& ray) const {
   rh.ray.dir_z = ray.d.z;
   rh.ray.tnear = 0;  // rays leave surfaces already offset (SurfaceInteraction::spawn_ray)
   rh.ray.tfar = ray.tmax;
-  rh.ray.time = 0;
+  rh.ray.time = ray.time;
   rh.ray.mask = ~0u;
   rh.ray.id = 0;
   rh.ray.flags = 0;
@@ -292,15 +330,19 @@ std::optional<SurfaceInteraction> EmbreeScene::intersect(const Ray& ray) const {
     primitive = &placement.definition->primitives[rh.hit.geomID];
     const Transform& to_world = placement.instance_to_world;
     Transform to_instance = to_world.inverse();
-    Ray local{to_instance.point(ray.o), to_instance.vector(ray.d), ray.tmax};
+    Ray local{to_instance.point(ray.o), to_instance.vector(ray.d), ray.tmax, ray.time};
     si = primitive->geometry->interaction(prim, local, hit);
     si.p = to_world.point(si.p);
     si.n = normalize(to_world.normal(si.n));
+    si.dndu = normal_derivative_to_world(to_world, si.ns, si.dndu);
+    si.dndv = normal_derivative_to_world(to_world, si.ns, si.dndv);
     si.ns = normalize(to_world.normal(si.ns));
     si.dpdu = to_world.vector(si.dpdu);
+    si.dpdv = to_world.vector(si.dpdv);
   }
   si.t = hit.t;
   si.wo = -normalize(ray.d);
+  si.time = ray.time;
   si.geometry_index = rh.hit.geomID;
   si.primitive_index = rh.hit.primID;
   si.material = primitive->material;
@@ -320,7 +362,7 @@ bool EmbreeScene::occluded(const Ray& ray) const {
   r.dir_z = ray.d.z;
   r.tnear = 0;
   r.tfar = ray.tmax;
-  r.time = 0;
+  r.time = ray.time;
   r.mask = ~0u;
   r.id = 0;
   r.flags = 0;

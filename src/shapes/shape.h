@@ -38,6 +38,24 @@ struct TriangleMesh {
   size_t triangle_count() const { return indices.size() / 3; }
 };
 
+// World-space cubic Bézier curve segments: what Embree intersects natively for the curve
+// shape. Four control points per segment, each with the curve's radius there (Embree
+// interpolates it with the same basis); ribbons also have a normal per control point.
+struct CurveVertex {
+  Point3 p;
+  float radius;
+};
+struct CurveSegments {
+  enum class Type { Flat, Ribbon, Cylinder };
+  Type type = Type::Flat;
+  std::vector<CurveVertex> vertices;  // 4 per segment
+  std::vector<Normal3> normals;       // ribbons: 4 per segment
+  std::vector<unsigned> first_vertex;  // per segment: 4 * index, Embree's index buffer
+  std::vector<Point2> u_range;         // per segment: pbrt-v4's curve parameter at its ends
+  bool reverse_orientation = false;
+  size_t segment_count() const { return first_vertex.size(); }
+};
+
 // The hit parameters Embree reports: for triangles (u, v) are barycentrics of vertices 1 and
 // 2; for analytic geometry they are whatever its intersect() wrote.
 struct PrimitiveHit {
@@ -52,8 +70,14 @@ class Geometry {
   virtual Bounds3 bounds() const = 0;  // world space (object space inside ObjectBegin)
 
   // Triangle geometry returns its mesh and Embree intersects it natively; analytic geometry
-  // returns null and implements intersect() (called by Embree's user-geometry callback).
+  // returns null (here and from curves()) and implements intersect() (called by Embree's
+  // user-geometry callback).
   virtual const TriangleMesh* mesh() const { return nullptr; }
+  // A moving mesh returns its vertices at the transforms' end time as well (mesh() has the
+  // start's): Embree interpolates between the two by the ray's time.
+  virtual const TriangleMesh* end_mesh() const { return nullptr; }
+  // Curve geometry returns its segments and Embree intersects them natively too.
+  virtual const CurveSegments* curves() const { return nullptr; }
   virtual std::optional<PrimitiveHit> intersect(int prim, const Ray& ray, float tmin) const;
   virtual Bounds3 primitive_bounds(int prim) const;
 
@@ -75,11 +99,29 @@ class Geometry {
   virtual float pdf_solid_angle(int prim, const Point3& ref, const SurfaceInteraction& hit) const;
 };
 
+// The shading geometry's partial derivatives at a surface point (SurfaceInteraction's
+// dpdu, dpdv, dndu, dndv).
+struct SurfaceDerivatives {
+  Vec3 dpdu, dpdv;
+  Normal3 dndu, dndv;
+};
+
 // The hit record Geometry::interaction returns for `ray` reaching a surface point at ray
 // parameter t. A dpdu that is zero or parallel to n (degenerate uvs, a pole of the
-// parameterisation) is replaced by a tangent of n: shading frames are built from it.
+// parameterisation) is replaced, with dpdv, by tangents of n: shading frames are built from
+// it; a dpdv alone that is degenerate becomes n x dpdu (pbrt-v4's orientation, n along
+// dpdu x dpdv).
 SurfaceInteraction surface_interaction(const Ray& ray, float t, const Point3& p, const Normal3& n,
-                                       const Normal3& ns, const Vec3& dpdu, Point2 uv);
+                                       const Normal3& ns, const SurfaceDerivatives& d, Point2 uv);
+
+// pbrt-v4's shading tangents for a shading normal that differs from the geometric one:
+// `dpdu` made orthogonal to ns (any tangent of ns if it is parallel) and dpdv = ns x dpdu.
+void orthogonal_shading_tangents(const Normal3& ns, Vec3* dpdu, Vec3* dpdv);
+
+// The derivative of a unit normal after a transform, given the object-space unit normal n and
+// its derivative dn: normals map by the inverse transpose and are renormalised, so the world
+// derivative is the part of the mapped dn across the world normal, over the mapped length.
+Normal3 normal_derivative_to_world(const Transform& to_world, const Normal3& n, const Normal3& dn);
 
 // A mesh's object-space vertices taken to world space: positions as points, normals as normals,
 // renormalised (zero normals stay zero).
