@@ -31,11 +31,11 @@ void read_as_image(const char* data, size_t size, const char* ext) {
 }  // namespace
 
 // Reading an image costs time in proportion to the pixels its header claims, and a few bytes can
-// claim gigabytes that the machine would allow; a bound of 16 MB (read_image's memory check)
+// claim gigabytes that the machine would allow; a bound of 1 MB (read_image's memory check)
 // keeps each input's time about its bytes. The first read through each reader initialises it:
 // that is start-up, done here, outside libFuzzer's per-input timeout.
 extern "C" int LLVMFuzzerInitialize(int*, char***) {
-  setenv("ENTROPIC_MEMORY_LIMIT_MB", "16", 1);
+  setenv("ENTROPIC_MEMORY_LIMIT_MB", "1", 1);
   const char text[] = "not an image\n";
   for (const char* ext : kExtensions) read_as_image(text, sizeof text - 1, ext);
   return 0;
