@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <fstream>
+#include <iterator>
 #include <stdexcept>
 
 namespace entropic {
@@ -13,11 +14,15 @@ namespace {
 constexpr uint32_t kMagic = 20000630;        // 76 2f 31 01, little-endian
 constexpr uint32_t kMultipartFlag = 0x1000;  // the version field's bit 12
 
+int32_t little_endian_i32(const unsigned char* bytes) {
+  return int32_t(uint32_t(bytes[0]) | uint32_t(bytes[1]) << 8 | uint32_t(bytes[2]) << 16 |
+                 uint32_t(bytes[3]) << 24);
+}
+
 bool read_u32(std::istream& in, uint32_t& value) {
   unsigned char bytes[4];
   if (!in.read(reinterpret_cast<char*>(bytes), 4)) return false;
-  value = uint32_t(bytes[0]) | uint32_t(bytes[1]) << 8 | uint32_t(bytes[2]) << 16 |
-          uint32_t(bytes[3]) << 24;
+  value = uint32_t(little_endian_i32(bytes));
   return true;
 }
 
@@ -32,9 +37,43 @@ bool read_name(std::istream& in, std::string& name) {
   return false;
 }
 
+// The standard attributes' types and byte counts (0: any count), as OpenEXR's C++ library
+// checks them: OpenImageIO's reader over the core library trusts them (a displayWindow of
+// another type ended in a division by zero).
+struct StandardAttribute {
+  const char* name;
+  const char* type;
+  uint32_t size;
+};
+constexpr StandardAttribute kStandardAttributes[] = {
+    {"channels", "chlist", 0},           {"compression", "compression", 1},
+    {"dataWindow", "box2i", 16},         {"displayWindow", "box2i", 16},
+    {"lineOrder", "lineOrder", 1},       {"pixelAspectRatio", "float", 4},
+    {"screenWindowCenter", "v2f", 8},    {"screenWindowWidth", "float", 4},
+    {"tiles", "tiledesc", 9},
+};
+
+// Why a standard attribute's value cannot be used, empty when it can: a window whose maximum
+// is below its minimum or wider than an int, a tile of no pixels.
+std::string standard_value_problem(const std::string& type, const unsigned char* value) {
+  auto i32 = [&](int k) { return int64_t(little_endian_i32(value + 4 * k)); };
+  if (type == "box2i") {
+    int64_t width = int64_t(i32(2)) - i32(0) + 1, height = int64_t(i32(3)) - i32(1) + 1;
+    if (width < 1 || height < 1 || width > INT32_MAX || height > INT32_MAX)
+      return fmt::format("a window of {} x {} pixels", width, height);
+  } else if (type == "tiledesc") {
+    if (i32(0) < 1 || i32(1) < 1) return fmt::format("tiles of {} x {} pixels", i32(0), i32(1));
+  }
+  return "";
+}
+
+// Scanlines per chunk for each compression code (NONE, RLE, ZIPS, ZIP, PIZ, PXR24, B44, B44A,
+// DWAA, DWAB).
+constexpr int kLinesPerChunk[] = {1, 1, 1, 16, 32, 16, 32, 32, 32, 256};
+
 }  // namespace
 
-void check_exr_attribute_sizes(const std::string& path) {
+void check_exr_header(const std::string& path) {
   std::ifstream in(path, std::ios::binary | std::ios::ate);
   if (!in) return;
   const std::streamoff file_size = in.tellg();
@@ -44,10 +83,26 @@ void check_exr_attribute_sizes(const std::string& path) {
   // A header is a list of attributes (name, type, byte count, value) ended by an empty name;
   // a multi-part file has one header per part, ended by an empty header.
   const bool multipart = version & kMultipartFlag;
+  int64_t window_width = 0, window_height = 0, tile_width = 0, tile_height = 0;
+  int lines_per_chunk = 1;
   for (bool first_attribute = true;;) {
     std::string name, type;
     if (!read_name(in, name)) return;
     if (name.empty()) {
+      if (!multipart && window_height > 0) {
+        // The chunk offset table (8 bytes a chunk) follows the header: the chunks the windows
+        // and tiles imply must fit in the file (OpenEXR allocates the table from them).
+        int64_t chunks = tile_width > 0
+                             ? ((window_width + tile_width - 1) / tile_width) *
+                                   ((window_height + tile_height - 1) / tile_height)
+                             : (window_height + lines_per_chunk - 1) / lines_per_chunk;
+        const std::streamoff remaining = file_size - in.tellg();
+        if (8 * chunks > remaining)
+          throw std::runtime_error(fmt::format(
+              "cannot read image '{}': its OpenEXR header implies {} chunks, whose offsets alone "
+              "need {} bytes, but only {} follow the header",
+              path, chunks, 8 * chunks, remaining));
+      }
       if (!multipart || first_attribute) return;
       first_attribute = true;
       continue;
@@ -61,6 +116,32 @@ void check_exr_attribute_sizes(const std::string& path) {
           "cannot read image '{}': its OpenEXR attribute '{}' claims {} bytes, but only {} "
           "follow in the file",
           path, name, size, remaining));
+    auto fail = [&](const std::string& why) {
+      throw std::runtime_error(
+          fmt::format("cannot read image '{}': its OpenEXR attribute '{}' {}", path, name, why));
+    };
+    for (const StandardAttribute& standard : kStandardAttributes) {
+      if (name != standard.name) continue;
+      if (type != standard.type || (standard.size != 0 && size != standard.size))
+        fail(standard.size == 0 ? fmt::format("is not a {}", standard.type)
+                                : fmt::format("is not a {} of {} bytes", standard.type, standard.size));
+      if (standard.size == 0) break;
+      unsigned char value[16];
+      if (!in.read(reinterpret_cast<char*>(value), size)) return;
+      if (std::string problem = standard_value_problem(type, value); !problem.empty())
+        fail("gives " + problem);
+      auto i32 = [&](int k) { return int64_t(little_endian_i32(value + 4 * k)); };
+      if (name == "dataWindow") {
+        window_width = i32(2) - i32(0) + 1;
+        window_height = i32(3) - i32(1) + 1;
+      } else if (name == "tiles") {
+        tile_width = i32(0);
+        tile_height = i32(1);
+      } else if (name == "compression" && value[0] < std::size(kLinesPerChunk)) {
+        lines_per_chunk = kLinesPerChunk[value[0]];
+      }
+      size = 0;  // read
+    }
     in.seekg(std::streamoff(size), std::ios::cur);
   }
 }

@@ -159,7 +159,7 @@ std::unique_ptr<OIIO::ImageInput> open_image_input(const std::string& path) {
   // library allocates an opaque attribute's claimed size before reading it.
   static const bool exr_core = OIIO::attribute("openexr:core", 1);
   (void)exr_core;
-  check_exr_attribute_sizes(path);
+  check_exr_header(path);
   // The reader the extension names, and only that one, as pbrt-v4 chooses readers. (OpenImageIO's
   // ImageInput::open offers a file its reader rejects to every other format plugin in turn: a
   // slow, surprising path whose messages name the last plugin tried.)

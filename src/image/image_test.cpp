@@ -218,6 +218,43 @@ TEST_F(ImageFiles, ExrAttributeLargerThanTheFileIsAnError) {
   }
 }
 
+// Standard attributes are checked as OpenEXR's C++ library does (a displayWindow of another
+// type crashed OpenImageIO's reader over the core library), and windows must not be empty.
+TEST_F(ImageFiles, ExrStandardAttributesOfTheWrongTypeOrEmptyAreErrors) {
+  auto le32 = [](uint32_t v) {
+    return std::string{char(v), char(v >> 8), char(v >> 16), char(v >> 24)};
+  };
+  auto header_with = [&](const std::string& attribute) {
+    return le32(20000630) + le32(2) + attribute + std::string(64, '\0');
+  };
+  auto message = [&](const std::string& file) {
+    std::ofstream(path("bad.exr"), std::ios::binary) << file;
+    try {
+      read_image(path("bad.exr"));
+    } catch (const std::runtime_error& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  std::string prefix = "cannot read image '" + path("bad.exr") + "': its OpenEXR attribute ";
+  EXPECT_EQ(message(header_with(std::string("displayWindow\0box@2i\0", 21) + le32(16) +
+                                std::string(16, '\0'))),
+            prefix + "'displayWindow' is not a box2i of 16 bytes");
+  EXPECT_EQ(message(header_with(std::string("dataWindow\0box2i\0", 17) + le32(16) + le32(0) +
+                                le32(0) + le32(uint32_t(-1)) + le32(3))),
+            prefix + "'dataWindow' gives a window of 0 x 4 pixels");
+  EXPECT_EQ(message(header_with(std::string("tiles\0tiledesc\0", 15) + le32(9) + le32(0) +
+                                le32(4) + std::string(1, '\0'))),
+            prefix + "'tiles' gives tiles of 0 x 4 pixels");
+  // A million scanlines without compression are a million chunks: 8 MB of offsets in 64 bytes.
+  std::string tall = std::string("dataWindow\0box2i\0", 17) + le32(16) + le32(0) + le32(0) +
+                     le32(0) + le32(999999);
+  EXPECT_EQ(message(header_with(tall)),
+            "cannot read image '" + path("bad.exr") +
+                "': its OpenEXR header implies 1000000 chunks, whose offsets alone need 8000000 "
+                "bytes, but only 63 follow the header");
+}
+
 // The extension names the reader, and only that reader is tried: a valid PNG named .exr is
 // an OpenEXR error, not read as the PNG it is.
 TEST_F(ImageFiles, OnlyTheReaderTheExtensionNamesIsTried) {
