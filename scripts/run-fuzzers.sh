@@ -16,12 +16,18 @@ seconds="$2"
 runs=-1  # libFuzzer's "no limit"
 if [ "${3:-0}" != 0 ]; then runs="$3"; fi
 
+# A corpus file's name: its path under the checkout, so that the many scene.pbrt stay apart.
+corpus_name() { local path="${1#"$root"/}"; echo "${path//\//_}"; }
+
 seed() {  # seed TARGET EXTENSION...
   local dir="$build/corpus/$1"
   shift
   mkdir -p "$dir"
+  local file
   for ext in "$@"; do
-    find "$root/scenes" "$root/test" -name "*.$ext" -size -200k -exec cp -n {} "$dir/" \;
+    while IFS= read -r -d '' file; do
+      cp -n "$file" "$dir/$(corpus_name "$file")"
+    done < <(find "$root/scenes" "$root/test" -name "*.$ext" -size -200k -print0)
   done
 }
 seed pbrt_parser pbrt
@@ -35,7 +41,7 @@ seed_images() {
   mkdir -p "$dir"
   for ext in png exr hdr pfm tga ppm jpg; do
     while IFS= read -r -d '' file; do
-      local copy="$dir/$(basename "$file")"
+      local copy="$dir/$(corpus_name "$file")"
       [ -e "$copy" ] || { printf "\\$(printf %03o "$index")"; cat "$file"; } > "$copy"
     done < <(find "$root/fuzz/seeds" "$root/scenes" "$root/test" -name "*.$ext" -size -16k -print0)
     index=$((index + 1))
