@@ -5,8 +5,8 @@
 # hang (over 1 s for one input) or out-of-memory (over 2 GB). libFuzzer first runs every seed
 # once, so each run also replays all the files the corpora hold. Prints one line per target
 # with its executions. TARGETS (space-separated names, default all) picks targets; FUZZ_SEED
-# (default 0: a new random seed each run) fixes libFuzzer's seed, so that CI's short run tries
-# the same inputs every time. Targets named in REPLAY_ONLY only replay their corpus (no
+# (default 0: a new random seed each run) fixes libFuzzer's seed, so that a run can be repeated
+# with the same inputs. Targets named in REPLAY_ONLY only replay their corpus (no
 # mutation).
 # Usage: scripts/run-fuzzers.sh BUILD SECONDS [RUNS]
 set -euo pipefail
