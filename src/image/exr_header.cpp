@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <fstream>
 #include <iterator>
@@ -53,23 +54,45 @@ constexpr StandardAttribute kStandardAttributes[] = {
     {"tiles", "tiledesc", 9},
 };
 
-// Why a standard attribute's value cannot be used, empty when it can: a window whose maximum
-// is below its minimum or wider than an int, a tile of no pixels.
-std::string standard_value_problem(const std::string& type, const unsigned char* value) {
-  auto i32 = [&](int k) { return int64_t(little_endian_i32(value + 4 * k)); };
-  if (type == "box2i") {
-    int64_t width = int64_t(i32(2)) - i32(0) + 1, height = int64_t(i32(3)) - i32(1) + 1;
-    if (width < 1 || height < 1 || width > INT32_MAX || height > INT32_MAX)
-      return fmt::format("a window of {} x {} pixels", width, height);
-  } else if (type == "tiledesc") {
-    if (i32(0) < 1 || i32(1) < 1) return fmt::format("tiles of {} x {} pixels", i32(0), i32(1));
-  }
-  return "";
-}
-
 // Scanlines per chunk for each compression code (NONE, RLE, ZIPS, ZIP, PIZ, PXR24, B44, B44A,
 // DWAA, DWAB).
 constexpr int kLinesPerChunk[] = {1, 1, 1, 16, 32, 16, 32, 32, 32, 256};
+
+// What a part's chunk count follows from: its data window, tiles and compression.
+struct ChunkLayout {
+  int64_t width = 0, height = 0, tile_width = 0, tile_height = 0;
+  int lines_per_chunk = 1;
+
+  int64_t chunks() const {
+    if (tile_width > 0)
+      return ((width + tile_width - 1) / tile_width) * ((height + tile_height - 1) / tile_height);
+    return (height + lines_per_chunk - 1) / lines_per_chunk;
+  }
+};
+
+// Takes a standard attribute's value into `layout`; returns why the value cannot be used
+// (a window whose maximum is below its minimum or wider than an int, a tile of no pixels),
+// empty when it can.
+std::string take_standard_value(const std::string& name, const unsigned char* value,
+                                ChunkLayout& layout) {
+  auto i32 = [&](int k) { return int64_t(little_endian_i32(value + 4 * k)); };
+  if (name == "dataWindow" || name == "displayWindow") {
+    int64_t width = i32(2) - i32(0) + 1, height = i32(3) - i32(1) + 1;
+    if (width < 1 || height < 1 || width > INT32_MAX || height > INT32_MAX)
+      return fmt::format("a window of {} x {} pixels", width, height);
+    if (name == "dataWindow") {
+      layout.width = width;
+      layout.height = height;
+    }
+  } else if (name == "tiles") {
+    if (i32(0) < 1 || i32(1) < 1) return fmt::format("tiles of {} x {} pixels", i32(0), i32(1));
+    layout.tile_width = i32(0);
+    layout.tile_height = i32(1);
+  } else if (name == "compression" && value[0] < std::size(kLinesPerChunk)) {
+    layout.lines_per_chunk = kLinesPerChunk[value[0]];
+  }
+  return "";
+}
 
 }  // namespace
 
@@ -83,19 +106,15 @@ void check_exr_header(const std::string& path) {
   // A header is a list of attributes (name, type, byte count, value) ended by an empty name;
   // a multi-part file has one header per part, ended by an empty header.
   const bool multipart = version & kMultipartFlag;
-  int64_t window_width = 0, window_height = 0, tile_width = 0, tile_height = 0;
-  int lines_per_chunk = 1;
+  ChunkLayout layout;
   for (bool first_attribute = true;;) {
     std::string name, type;
     if (!read_name(in, name)) return;
     if (name.empty()) {
-      if (!multipart && window_height > 0) {
+      if (!multipart && layout.height > 0) {
         // The chunk offset table (8 bytes a chunk) follows the header: the chunks the windows
         // and tiles imply must fit in the file (OpenEXR allocates the table from them).
-        int64_t chunks = tile_width > 0
-                             ? ((window_width + tile_width - 1) / tile_width) *
-                                   ((window_height + tile_height - 1) / tile_height)
-                             : (window_height + lines_per_chunk - 1) / lines_per_chunk;
+        const int64_t chunks = layout.chunks();
         const std::streamoff remaining = file_size - in.tellg();
         if (8 * chunks > remaining)
           throw std::runtime_error(fmt::format(
@@ -110,37 +129,28 @@ void check_exr_header(const std::string& path) {
     first_attribute = false;
     uint32_t size = 0;
     if (!read_name(in, type) || !read_u32(in, size)) return;
-    const std::streamoff remaining = file_size - in.tellg();
-    if (std::streamoff(size) > remaining)
-      throw std::runtime_error(fmt::format(
-          "cannot read image '{}': its OpenEXR attribute '{}' claims {} bytes, but only {} "
-          "follow in the file",
-          path, name, size, remaining));
     auto fail = [&](const std::string& why) {
       throw std::runtime_error(
           fmt::format("cannot read image '{}': its OpenEXR attribute '{}' {}", path, name, why));
     };
-    for (const StandardAttribute& standard : kStandardAttributes) {
-      if (name != standard.name) continue;
-      if (type != standard.type || (standard.size != 0 && size != standard.size))
-        fail(standard.size == 0 ? fmt::format("is not a {}", standard.type)
-                                : fmt::format("is not a {} of {} bytes", standard.type, standard.size));
-      if (standard.size == 0) break;
-      unsigned char value[16];
-      if (!in.read(reinterpret_cast<char*>(value), size)) return;
-      if (std::string problem = standard_value_problem(type, value); !problem.empty())
-        fail("gives " + problem);
-      auto i32 = [&](int k) { return int64_t(little_endian_i32(value + 4 * k)); };
-      if (name == "dataWindow") {
-        window_width = i32(2) - i32(0) + 1;
-        window_height = i32(3) - i32(1) + 1;
-      } else if (name == "tiles") {
-        tile_width = i32(0);
-        tile_height = i32(1);
-      } else if (name == "compression" && value[0] < std::size(kLinesPerChunk)) {
-        lines_per_chunk = kLinesPerChunk[value[0]];
+    const std::streamoff remaining = file_size - in.tellg();
+    if (std::streamoff(size) > remaining)
+      fail(fmt::format("claims {} bytes, but only {} follow in the file", size, remaining));
+    const StandardAttribute* standard =
+        std::find_if(std::begin(kStandardAttributes), std::end(kStandardAttributes),
+                     [&](const StandardAttribute& a) { return name == a.name; });
+    if (standard != std::end(kStandardAttributes)) {
+      if (type != standard->type || (standard->size != 0 && size != standard->size))
+        fail(standard->size == 0
+                 ? fmt::format("is not a {}", standard->type)
+                 : fmt::format("is not a {} of {} bytes", standard->type, standard->size));
+      if (standard->size != 0) {  // a fixed-size value, read here
+        unsigned char value[16];
+        if (!in.read(reinterpret_cast<char*>(value), size)) return;
+        if (std::string problem = take_standard_value(name, value, layout); !problem.empty())
+          fail("gives " + problem);
+        continue;
       }
-      size = 0;  // read
     }
     in.seekg(std::streamoff(size), std::ios::cur);
   }
