@@ -64,8 +64,8 @@ fuzz: fuzz-configure
 # CI's sanitizer pass (README "Sanitizers and CI"): in build-fuzz/, the unit tests of the
 # modules that read input under ASan, LSan and UBSan, then every fuzz target's seed corpus
 # replayed (every scene, mesh, image and bad-input file under scenes/, test/ and fuzz/seeds/),
-# without mutation, so that the pass is deterministic. Mutation fuzzing is `make fuzz`: its
-# open findings (README "Fuzzing") would make CI red by chance. The whole program under the
+# without mutation, so that the pass is deterministic. Mutation fuzzing is `make fuzz`: a new
+# finding would make CI red by chance, not by a change. The whole program under the
 # sanitizers is `make sanitize`.
 sanitize-input: fuzz-configure
 	$(SANITIZER_ENV) cmake --build $(FUZZ_DIR) -j $(JOBS) --target $(FUZZ_TARGETS) \

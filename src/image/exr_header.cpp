@@ -7,6 +7,7 @@
 #include <fstream>
 #include <iterator>
 #include <stdexcept>
+#include <vector>
 
 namespace entropic {
 
@@ -94,6 +95,33 @@ std::string take_standard_value(const std::string& name, const unsigned char* va
   return "";
 }
 
+// Why a channel list cannot be read (empty when it can): entries of a NUL-terminated name of
+// 1 to 255 characters, a pixel type (0 uint, 1 half, 2 float), a linear flag, three reserved
+// bytes and x/y sampling of at least 1; the list ends with an empty name at its last byte.
+// OpenEXR's C++ library checks this; its core library, which OpenImageIO reads through, takes
+// mangled lists into allocations of hundreds of megabytes.
+std::string channel_list_problem(const std::vector<unsigned char>& list) {
+  size_t at = 0;
+  for (int channel = 1;; ++channel) {
+    const auto name_end = std::find(list.begin() + at, list.end(), '\0');
+    if (name_end == list.end()) return "has no end";
+    const size_t name_length = size_t(name_end - list.begin()) - at;
+    if (name_length == 0)
+      return at + 1 == list.size() ? "" : "has bytes after its end";
+    if (name_length > 255) return fmt::format("has a channel name of {} characters", name_length);
+    at += name_length + 1;
+    if (list.size() - at < 16) return fmt::format("ends inside channel {}", channel);
+    const int32_t pixel_type = little_endian_i32(&list[at]);
+    const int32_t x_sampling = little_endian_i32(&list[at + 8]);
+    const int32_t y_sampling = little_endian_i32(&list[at + 12]);
+    if (pixel_type < 0 || pixel_type > 2)
+      return fmt::format("gives channel {} the pixel type {}", channel, pixel_type);
+    if (x_sampling < 1 || y_sampling < 1)
+      return fmt::format("gives channel {} a sampling of {} x {}", channel, x_sampling, y_sampling);
+    at += 16;
+  }
+}
+
 }  // namespace
 
 void check_exr_header(const std::string& path) {
@@ -151,6 +179,13 @@ void check_exr_header(const std::string& path) {
           fail("gives " + problem);
         continue;
       }
+    }
+    if (type == "chlist") {  // any attribute of this type, as OpenEXR parses them all
+      std::vector<unsigned char> list(size);
+      if (!in.read(reinterpret_cast<char*>(list.data()), size)) return;
+      if (std::string problem = channel_list_problem(list); !problem.empty())
+        fail("is a channel list that " + problem);
+      continue;
     }
     in.seekg(std::streamoff(size), std::ios::cur);
   }

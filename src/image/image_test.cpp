@@ -255,6 +255,38 @@ TEST_F(ImageFiles, ExrStandardAttributesOfTheWrongTypeOrEmptyAreErrors) {
                 "bytes, but only 63 follow the header");
 }
 
+// Channel lists are checked entry by entry (a mutated list made OpenEXR's core library
+// allocate 200 MB for a 414-byte file): names, pixel types, sampling, and the list's end.
+TEST_F(ImageFiles, ExrChannelListsThatOpenExrRejectsAreErrors) {
+  auto le32 = [](uint32_t v) {
+    return std::string{char(v), char(v >> 8), char(v >> 16), char(v >> 24)};
+  };
+  auto channel = [&](const std::string& name, uint32_t type, uint32_t xs, uint32_t ys) {
+    return name + '\0' + le32(type) + std::string(4, '\0') + le32(xs) + le32(ys);
+  };
+  auto message = [&](const std::string& list) {
+    std::string file = le32(20000630) + le32(2) + "anyname" + '\0' + "chlist" + '\0' +
+                       le32(uint32_t(list.size())) + list + std::string(64, '\0');
+    std::ofstream(path("bad.exr"), std::ios::binary) << file;
+    try {
+      read_image(path("bad.exr"));
+    } catch (const std::runtime_error& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  std::string prefix =
+      "cannot read image '" + path("bad.exr") + "': its OpenEXR attribute 'anyname' is a channel list that ";
+  EXPECT_EQ(message(channel("R", 1, 1, 1) + channel("G", 3, 1, 1) + '\0'),
+            prefix + "gives channel 2 the pixel type 3");
+  EXPECT_EQ(message(channel("R", 2, 0, 1) + '\0'), prefix + "gives channel 1 a sampling of 0 x 1");
+  EXPECT_EQ(message(channel("R", 1, 1, 1)), prefix + "has no end");
+  EXPECT_EQ(message(channel("R", 1, 1, 1) + '\0' + 'x'), prefix + "has bytes after its end");
+  EXPECT_EQ(message(channel("R", 1, 1, 1).substr(0, 10)), prefix + "ends inside channel 1");
+  EXPECT_EQ(message(std::string(256, 'n') + '\0' + '\0'),
+            prefix + "has a channel name of 256 characters");
+}
+
 // The extension names the reader, and only that reader is tried: a valid PNG named .exr is
 // an OpenEXR error, not read as the PNG it is.
 TEST_F(ImageFiles, OnlyTheReaderTheExtensionNamesIsTried) {

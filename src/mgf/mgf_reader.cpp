@@ -93,7 +93,7 @@ class Reader {
   template <typename T>
   void context(Context<T>& c, const MgfLine& l, const FileLoc& at, const char* kind);
   void xf_block(const MgfFile& file, size_t index, size_t end, size_t* last);
-  // Counts the instances `spec` is about to make against kMaxMgfArrayInstances.
+  // Counts the instances `spec` is about to make against options_.max_array_instances.
   void add_instances(const MgfTransformSpec& spec, const char* entity, const FileLoc& at);
   void include(const MgfFile& file, const MgfLine& l, const FileLoc& at);
   void color_entity(const MgfLine& l, const FileLoc& at);
@@ -116,7 +116,7 @@ class Reader {
   std::vector<fs::path> open_files_;
   std::map<std::pair<int, bool>, size_t> mesh_of_;  // (material, smooth) -> mesh
   int last_material_ = -1;
-  double array_instances_ = 0;  // made so far, for kMaxMgfArrayInstances
+  double array_instances_ = 0;  // made so far, for options_.max_array_instances
   size_t unknown_entities_ = 0;  // lines ignored, the first of them at first_unknown_
   FileLoc first_unknown_;
   std::string first_unknown_word_;
@@ -335,10 +335,10 @@ void Reader::xf_block(const MgfFile& file, size_t index, size_t end, size_t* las
 void Reader::add_instances(const MgfTransformSpec& spec, const char* entity, const FileLoc& at) {
   if (!spec.has_arrays()) return;
   double n = spec.instance_count();
-  if (array_instances_ + n > kMaxMgfArrayInstances)
+  if (array_instances_ + n > options_.max_array_instances)
     throw_error(at, "'{}': {} array instances{} exceed the limit of {} per MGF scene", entity,
                 n, array_instances_ > 0 ? fmt::format(" after {} others", array_instances_) : "",
-                kMaxMgfArrayInstances);
+                options_.max_array_instances);
   array_instances_ += n;
 }
 

@@ -25,6 +25,9 @@ struct MgfOptions {
   // Unknown entities and impossible chromaticities are errors instead of warnings (the
   // reference parser and RenderPark warn and go on).
   bool strict = false;
+  // The bound on array instances; the fuzz target lowers it, because under its instrumentation
+  // an instance costs ~15 us and the bound's worth of them would pass its 1 s hang limit.
+  double max_array_instances = kMaxMgfArrayInstances;
 };
 
 struct MgfMesh {

@@ -248,19 +248,33 @@ TEST(MgfReader, ArraysAreLinearInTheirSize) {
 }
 
 // Array instances are bounded in all (kMaxMgfArrayInstances), so an empty body repeated ten
-// million times is an error at once, and nested arrays count their product: the inner array's
-// 1000th run would be instance 1,001,001.
+// million times is an error at once, and nested arrays count their product. The nested case
+// and the limit itself use a lower limit: a million instances take 15 s under the sanitizers.
 TEST(MgfReader, ArrayInstancesAreBoundedInAll) {
   EXPECT_EQ(error_of("xf -a 9999999\nxf\n"),
             kData + "test.mgf:1: error: 'xf': 9999999 array instances exceed the limit of "
                     "1000000 per MGF scene");
-  EXPECT_EQ(error_of("xf -a 1000\nxf -a 1000\nxf\nxf\n"),
-            kData + "test.mgf:2: error: 'xf': 1000 array instances after 1000000 others exceed "
-                    "the limit of 1000000 per MGF scene");
   EXPECT_EQ(error_of("xf -a 100000 -a 100000 -a 100000 -a 100000\nxf\n"),
             kData + "test.mgf:1: error: 'xf': 1e+20 array instances exceed the limit of 1000000 "
                     "per MGF scene");
-  EXPECT_NO_THROW(read("xf -a 1000 -a 1000\nxf\n"));  // the limit itself is allowed
+  MgfOptions lower;
+  lower.max_array_instances = 10;
+  auto lower_error = [&](const std::string& text) {
+    try {
+      read_mgf_string(text, "test.mgf", lower);
+    } catch (const SceneError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_NO_THROW(read_mgf_string("xf -a 2 -a 5\nxf\n", "test.mgf", lower));
+  // The outer array's 3 instances, then the inner one's third run would be instance 12.
+  EXPECT_EQ(lower_error("xf -a 3\nxf -a 3\nxf\nxf\n"),
+            "test.mgf:2: error: 'xf': 3 array instances after 9 others exceed the limit of 10 "
+            "per MGF scene");
+  EXPECT_EQ(lower_error("xf -a 5\nxf\nxf -a 6\nxf\n"),
+            "test.mgf:3: error: 'xf': 6 array instances after 5 others exceed the limit of 10 "
+            "per MGF scene");
 }
 
 TEST(MgfReader, ErrorsInIncludedFilesNameTheIncludeLine) {
