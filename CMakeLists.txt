@@ -151,16 +151,22 @@ foreach(name IN LISTS ENTROPIC_MODULES)
   endif()
 endforeach()
 
+# The bad-input suite is a binary of its own, so that CI's sanitizer pass can build and run it
+# (with a sanitized entropic) without the other end-to-end tests' renders.
+function(entropic_e2e_test target label)
+  add_executable(${target} ${ARGN})
+  entropic_link(${target} cmd)
+  target_link_libraries(${target} PRIVATE GTest::gtest_main)
+  target_compile_definitions(${target} PRIVATE ENTROPIC_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+                                               ENTROPIC_BINARY="$<TARGET_FILE:entropic>")
+  add_dependencies(${target} entropic)
+  gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${label})
+endfunction()
+set(bad_input_test ${CMAKE_SOURCE_DIR}/test/bad_input_test.cpp)
 file(GLOB e2e_tests CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/test/*_test.cpp)
-if(e2e_tests)
-  add_executable(test_e2e ${e2e_tests})
-  entropic_link(test_e2e cmd)
-  target_link_libraries(test_e2e PRIVATE GTest::gtest_main)
-  target_compile_definitions(test_e2e PRIVATE ENTROPIC_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
-                                              ENTROPIC_BINARY="$<TARGET_FILE:entropic>")
-  add_dependencies(test_e2e entropic)
-  gtest_discover_tests(test_e2e DISCOVERY_TIMEOUT 60 PROPERTIES LABELS e2e)
-endif()
+list(REMOVE_ITEM e2e_tests ${bad_input_test})
+entropic_e2e_test(test_e2e e2e ${e2e_tests})
+entropic_e2e_test(test_bad_input bad-input ${bad_input_test})
 
 # The regression suites (test/regression/, README "Regression suites"): the fast subset in every
 # `make test`; the whole suite has the extra label regression-full, which `make test` leaves out

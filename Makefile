@@ -69,7 +69,7 @@ fuzz: fuzz-configure
 # sanitizers is `make sanitize`.
 sanitize-input: fuzz-configure
 	$(SANITIZER_ENV) cmake --build $(FUZZ_DIR) -j $(JOBS) --target $(FUZZ_TARGETS) \
-	  $(addprefix test_,$(INPUT_MODULES))
+	  $(addprefix test_,$(INPUT_MODULES)) entropic test_bad_input
 	cd $(FUZZ_DIR) && $(SANITIZER_ENV) ctest --output-on-failure -j $(JOBS) \
-	  -L '^($(subst $(space),|,$(INPUT_MODULES)))$$'
+	  -L '^($(subst $(space),|,$(INPUT_MODULES) bad-input))$$'
 	REPLAY_ONLY="$(patsubst fuzz_%,%,$(FUZZ_TARGETS))" bash scripts/run-fuzzers.sh $(FUZZ_DIR) 0
