@@ -6,7 +6,7 @@ CMAKE_FLAGS ?=
 # each other's objects.
 export CCACHE_BASEDIR ?= $(CURDIR)
 
-.PHONY: render test regress deps configure build sanitize fuzz fuzz-configure sanitize-input
+.PHONY: render test regress deps configure build sanitize fuzz fuzz-configure sanitize-ci
 
 render: build
 	$(BUILD_DIR)/entropic render scenes/cornell-box/scene.pbrt --outfile cornell-box.exr --outfile cornell-box.png
@@ -49,8 +49,11 @@ FUZZ_DIR ?= build-fuzz
 FUZZ_SECONDS ?= 60
 FUZZ_RUNS ?= 0
 FUZZ_TARGETS = fuzz_pbrt_parser fuzz_mgf_reader fuzz_ply_reader fuzz_image_reader fuzz_diff_metrics
-# The modules that read input, whose unit tests CI runs under the sanitizers.
-INPUT_MODULES = core parser mgf shapes image textures
+# The modules whose unit tests CI runs under the sanitizers: those that read input, and those
+# whose tests take under a minute there. lights, materials, integrators and radiosity (11
+# CPU-minutes of sanitized tests, over CI's budget) run sanitized only in `make sanitize`.
+CI_SANITIZED_MODULES = core parser mgf shapes image textures criteria samplers filters cameras \
+  film scene builder regress
 space := $(subst ,, )
 fuzz-configure:
 	bash scripts/install-deps.sh --fuzz
@@ -61,15 +64,14 @@ fuzz: fuzz-configure
 	cmake --build $(FUZZ_DIR) -j $(JOBS) --target $(FUZZ_TARGETS)
 	bash scripts/run-fuzzers.sh $(FUZZ_DIR) $(FUZZ_SECONDS) $(FUZZ_RUNS)
 
-# CI's sanitizer pass (README "Sanitizers and CI"): in build-fuzz/, the unit tests of the
-# modules that read input under ASan, LSan and UBSan, then every fuzz target's seed corpus
-# replayed (every scene, mesh, image and bad-input file under scenes/, test/ and fuzz/seeds/),
-# without mutation, so that the pass is deterministic. Mutation fuzzing is `make fuzz`: a new
-# finding would make CI red by chance, not by a change. The whole program under the
-# sanitizers is `make sanitize`.
-sanitize-input: fuzz-configure
+# CI's sanitizer pass (README "Sanitizers and CI"): in build-fuzz/, under ASan, LSan and UBSan,
+# the unit tests of CI_SANITIZED_MODULES, the bad-input suite run with a sanitized entropic, and
+# every fuzz target's seed corpus replayed (every scene, mesh, image and bad-input file under
+# scenes/, test/ and fuzz/seeds/) without mutation, so that the pass is deterministic. Mutation
+# fuzzing is `make fuzz`: a new finding would make CI red by chance, not by a change.
+sanitize-ci: fuzz-configure
 	$(SANITIZER_ENV) cmake --build $(FUZZ_DIR) -j $(JOBS) --target $(FUZZ_TARGETS) \
-	  $(addprefix test_,$(INPUT_MODULES)) entropic test_bad_input
+	  $(addprefix test_,$(CI_SANITIZED_MODULES)) entropic test_bad_input
 	cd $(FUZZ_DIR) && $(SANITIZER_ENV) ctest --output-on-failure -j $(JOBS) \
-	  -L '^($(subst $(space),|,$(INPUT_MODULES) bad-input))$$'
+	  -L '^($(subst $(space),|,$(CI_SANITIZED_MODULES) bad-input))$$'
 	REPLAY_ONLY="$(patsubst fuzz_%,%,$(FUZZ_TARGETS))" bash scripts/run-fuzzers.sh $(FUZZ_DIR) 0

@@ -47,7 +47,7 @@ std::string error_of(SceneDescription d, const SceneOverrides& o) {
 // The sampler plugin accepts what the overrides produced (types, names, values).
 void expect_builds(const SceneDescription& d) {
   EXPECT_NO_THROW(sampler_registry().create(d.sampler.name, d.sampler.params,
-                                            SamplerContext{Point2i(8, 8)}, d.sampler.loc));
+                                            SamplerContext{Point2i{8, 8}}, d.sampler.loc));
 }
 
 TEST(Overrides, SppSplitsIntoTheMostSquareStrata) {

@@ -100,10 +100,12 @@ int run_render(const RenderArgs& args) {
   // A folder that is missing or read-only, or a format nobody writes, is known before the
   // render and must not cost it.
   Bounds2i pixels = built.scene.film->pixel_bounds();
+  std::vector<PlannedImage> planned;
   for (const std::string& file : files) {
     check_image_writable(file);
-    check_free_space(file, estimated_image_bytes(file, pixels.width(), pixels.height(), 3));
+    planned.push_back({file, estimated_image_bytes(file, pixels.width(), pixels.height(), 3)});
   }
+  check_free_space(planned);
 
   RenderOptions options;
   options.quiet = args.quiet;

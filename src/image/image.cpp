@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
+#include <map>
 #include <stdexcept>
 
 #include <sys/statvfs.h>
@@ -124,20 +125,37 @@ double estimated_image_bytes(const std::string& path, int width, int height, int
   return double(width) * height * channels * (lowercase_extension(path) == ".exr" ? 4 : 1);
 }
 
-void check_free_space(const std::string& path, double bytes) {
-  std::filesystem::path folder = std::filesystem::path(path).parent_path();
-  if (folder.empty()) folder = ".";
-  struct statvfs fs;
-  if (statvfs(folder.c_str(), &fs) != 0) return;  // unknown: the write will say what is wrong
-  double free_bytes = double(fs.f_bavail) * double(fs.f_frsize);
-  if (bytes <= free_bytes) return;
-  auto size = [](double b) {
-    constexpr double kMiB = double(1 << 20), kGiB = double(1 << 30);
-    return b < kGiB ? fmt::format("{:.1f} MiB", b / kMiB) : fmt::format("{:.1f} GiB", b / kGiB);
+void check_free_space(const std::vector<PlannedImage>& images) {
+  struct FileSystem {
+    double free_bytes = 0, planned_bytes = 0;
+    std::vector<const PlannedImage*> images;
   };
-  throw_io_error("write", path,
-                 fmt::format("it needs about {} and the folder '{}' has {} free", size(bytes),
-                             folder.string(), size(free_bytes)));
+  std::map<unsigned long, FileSystem> file_systems;  // by statvfs's file-system id
+  for (const PlannedImage& image : images) {
+    std::filesystem::path folder = std::filesystem::path(image.path).parent_path();
+    if (folder.empty()) folder = ".";
+    struct statvfs fs;
+    if (statvfs(folder.c_str(), &fs) != 0) continue;  // unknown: the write will say what is wrong
+    FileSystem& on = file_systems[fs.f_fsid];
+    on.free_bytes = double(fs.f_bavail) * double(fs.f_frsize);
+    on.planned_bytes += image.bytes;
+    on.images.push_back(&image);
+    if (on.planned_bytes <= on.free_bytes) continue;
+    auto size = [](double b) {
+      constexpr double kMiB = double(1 << 20), kGiB = double(1 << 30);
+      return b < kGiB ? fmt::format("{:.1f} MiB", b / kMiB) : fmt::format("{:.1f} GiB", b / kGiB);
+    };
+    std::string others;
+    for (size_t i = 0; i + 1 < on.images.size(); ++i)
+      others += fmt::format("{}'{}'", i == 0 ? "" : ", ", on.images[i]->path);
+    const std::string need =
+        others.empty() ? fmt::format("it needs about {}", size(on.planned_bytes))
+                       : fmt::format("with {} on the same file system it needs about {}", others,
+                                     size(on.planned_bytes));
+    throw_io_error("write", image.path,
+                   fmt::format("{} and the folder '{}' has {} free", need, folder.string(),
+                               size(on.free_bytes)));
+  }
 }
 
 void warn_non_finite_texels(Image& image, const std::string& path, const FileLoc& requested_at) {

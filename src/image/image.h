@@ -46,11 +46,16 @@ void check_image_writable(const std::string& path);
 // The bytes an image file takes uncompressed: width × height × channels values of 32 bits for
 // .exr (entropic writes float EXR) and of 8 bits for the other formats.
 double estimated_image_bytes(const std::string& path, int width, int height, int channels);
-// Throws as check_image_writable does when the file system of `path`'s folder has fewer than
-// `bytes` free for an unprivileged user: a disk too full for the image is then known before the
-// render rather than after it. (Compression rarely halves a render's noisy pixels, so the
-// uncompressed size is the estimate.)
-void check_free_space(const std::string& path, double bytes);
+// An image a command is about to write, with its estimated size.
+struct PlannedImage {
+  std::string path;
+  double bytes = 0;
+};
+// Throws as check_image_writable does when a file system has fewer bytes free for an
+// unprivileged user than the images planned on it take together: a disk too full for the
+// outputs is then known before the render rather than after it. (Compression rarely halves a
+// render's noisy pixels, so the uncompressed size is the estimate.)
+void check_free_space(const std::vector<PlannedImage>& images);
 
 // Sets every NaN or infinite value of a texture or environment map to 0, which would otherwise
 // turn whole paths into NaN, with one warning at `requested_at` that gives their number.

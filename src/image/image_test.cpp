@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <OpenImageIO/imageio.h>
+#include <sys/statvfs.h>
 #include <unistd.h>
 
 #include <filesystem>
@@ -168,9 +169,9 @@ TEST_F(ImageFiles, AnImageLargerThanTheFreeSpaceIsAnErrorBeforeWriting) {
   EXPECT_EQ(estimated_image_bytes("a.exr", 100, 50, 3), 60000.0);  // 32-bit floats
   EXPECT_EQ(estimated_image_bytes("a.EXR", 100, 50, 4), 80000.0);
   EXPECT_EQ(estimated_image_bytes("a.png", 100, 50, 3), 15000.0);  // 8 bits
-  EXPECT_NO_THROW(check_free_space(path("small.exr"), 60000));
+  EXPECT_NO_THROW(check_free_space({{path("small.exr"), 60000}}));
   try {
-    check_free_space(path("huge.exr"), std::ldexp(1.0, 60));
+    check_free_space({{path("huge.exr"), std::ldexp(1.0, 60)}});
     FAIL();
   } catch (const std::runtime_error& e) {
     std::string m = e.what();
@@ -181,6 +182,26 @@ TEST_F(ImageFiles, AnImageLargerThanTheFreeSpaceIsAnErrorBeforeWriting) {
     EXPECT_NE(m.find(" free"), std::string::npos) << m;
   }
   EXPECT_EQ(file_count(), 0u);
+}
+
+// Images on one file system are checked together: two that each fit in 60% of the free space
+// do not fit both (the second is the error, naming the first).
+TEST_F(ImageFiles, ImagesOnOneFileSystemShareItsFreeSpace) {
+  struct statvfs fs;
+  ASSERT_EQ(statvfs(path("").c_str(), &fs), 0);
+  const double each = 0.6 * double(fs.f_bavail) * double(fs.f_frsize);
+  EXPECT_NO_THROW(check_free_space({{path("a.exr"), each}}));
+  try {
+    check_free_space({{path("a.exr"), each}, {path("b.png"), each}});
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    std::string m = e.what();
+    EXPECT_EQ(m.rfind("cannot write image '" + path("b.png") + "': with '" + path("a.exr") +
+                          "' on the same file system it needs about ",
+                      0),
+              0u)
+        << m;
+  }
 }
 
 TEST_F(ImageFiles, UnreadableFileThrows) {

@@ -4,6 +4,9 @@
 // direction by direction, and energy against closed-form limits.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+
 #include "materials/bxdf_test_util.h"
 #include "materials/layered_bxdf.h"
 #include "materials/fresnel.h"
@@ -85,9 +88,11 @@ TEST(CoatedDiffuse, WhiteBaseUnderClearCoatConservesEnergy) {
 
 // Compares sum(weight * cos) of samples landing in each theta band with the integral of f cos
 // over the band; both estimate the same reflected energy, one from sample_f(), one from f().
+// The bound is 3% of the band's integral (the stochastic f() and the quadrature) plus three
+// standard errors of the sampled sum, measured from the samples themselves.
 void expect_sampling_matches_f(const BxDF& bxdf, const Vec3& wo, const char* what) {
   constexpr int kBands = 6, kSamples = 200000;
-  std::vector<double> sampled(kBands, 0.0), integrated(kBands, 0.0);
+  std::vector<double> sampled(kBands, 0.0), squares(kBands, 0.0), integrated(kBands, 0.0);
   PCG32 rng(21, 1);
   double specular = 0;
   for (int i = 0; i < kSamples; ++i) {
@@ -101,7 +106,9 @@ void expect_sampling_matches_f(const BxDF& bxdf, const Vec3& wo, const char* wha
     }
     ASSERT_GT(s->wi.z, 0) << what;
     ASSERT_TRUE(s->pdf_is_proportional) << what;
-    sampled[std::min(int(spherical_theta(s->wi) / (kPi / 2) * kBands), kBands - 1)] += w;
+    const int band = std::min(int(spherical_theta(s->wi) / (kPi / 2) * kBands), kBands - 1);
+    sampled[band] += w;
+    squares[band] += w * w;
   }
   double total_sampled = specular, total_integrated = 0;
   for (int b = 0; b < kBands; ++b) {
@@ -112,7 +119,12 @@ void expect_sampling_matches_f(const BxDF& bxdf, const Vec3& wo, const char* wha
           },
           kPi / 2 * b / kBands, kPi / 2 * (b + 1) / kBands, 2 * kPi * j / 24,
           2 * kPi * (j + 1) / 24, 2);
-    EXPECT_NEAR(sampled[b], integrated[b], 0.03 * integrated[b] + 1e-3) << what << " band " << b;
+    // w is a sample's share of the sum (its weight / kSamples): the sum's variance is
+    // sum(w^2) - sum(w)^2 / kSamples.
+    const double standard_error =
+        std::sqrt(std::max(0.0, squares[b] - sampled[b] * sampled[b] / kSamples));
+    EXPECT_NEAR(sampled[b], integrated[b], 0.03 * integrated[b] + 1e-3 + 3 * standard_error)
+        << what << " band " << b;
     total_sampled += sampled[b];
     total_integrated += integrated[b];
   }
@@ -221,8 +233,10 @@ TEST(CoatedDiffuse, FlagsNameEveryLobeItSamples) {
 }
 
 TEST(CoatedDiffuse, EstimatesAreDeterministicAndReciprocalOnAverage) {
+  // Each direction's f() is its own stochastic estimate: 4096 walks put their noise (about
+  // 4% apart at 256 walks, for another compiler's seeds) well inside the 3% bound.
   LayerSettings layer = thin_layer();
-  layer.samples = 256;
+  layer.samples = 4096;
   CoatedDiffuseBxDF bxdf = coated(1.5f, 0.4f, 0.8f, layer);
   Vec3 a = direction_deg(20, 0), b = direction_deg(65, 150);
   RGB fab = bxdf.f(a, b, TransportMode::Radiance);

@@ -148,7 +148,9 @@ TEST(SobolSampler, ValuesAreTheScrambledColumnProducts) {
       {"none", [](uint32_t v, uint32_t) { return v; }}};
   const Point2i resolution{37, 20};
   SobolPixelIndexer indexer(resolution);
-  for (const auto& [name, scramble] : kinds) {
+  for (const auto& kind : kinds) {
+    const char* name = kind.first;
+    Scramble scramble = kind.second;  // not a structured binding: clang 14 cannot capture one
     auto s = make_sampler("sobol",
                           {int_param("pixelsamples", 8), string_param("randomization", name),
                            int_param("seed", 7)},
