@@ -196,7 +196,7 @@ std::unique_ptr<OIIO::ImageInput> open_image_input(const std::string& path) {
   return in;
 }
 
-Image read_image(const std::string& path) {
+Image read_image(const std::string& path, ImageFileDecoding* decoding) {
   auto in = open_image_input(path);
   const OIIO::ImageSpec& spec = in->spec();
   if (spec.width < 1 || spec.height < 1 || spec.nchannels < 1)
@@ -224,6 +224,7 @@ Image read_image(const std::string& path) {
   if (!in->read_image(0, 0, 0, nch, OIIO::TypeDesc::UINT16, raw.data()))
     throw_io_error("read", path, in->geterror());
   const bool linear = is_linear_colorspace(spec);
+  if (decoding) *decoding = {true, !linear, spec.alpha_channel};
   const auto& table = srgb_decode_table16();
   std::vector<float>& data = image.data();
   for (size_t i = 0; i < raw.size(); ++i) {

@@ -73,8 +73,14 @@ uint8_t to_display_8bit(float linear);
 // channels come back in OIIO's order, R G B A first, so look extra channels up by name).
 // Integer formats (8/16-bit PNG, JPEG, TIFF, ...) are decoded from sRGB to linear unless the
 // file says it is linear (oiio:ColorSpace); alpha is never decoded. Float formats (EXR, HDR,
-// PFM) are taken as linear. Throws std::runtime_error.
-Image read_image(const std::string& path);
+// PFM) are taken as linear; `decoding`, if given, is told which of these happened. Throws
+// std::runtime_error.
+struct ImageFileDecoding {
+  bool integer = false;       // the file's values are integers (scaled to [0, 1])
+  bool srgb_decoded = false;  // ... and were decoded from sRGB
+  int alpha_channel = -1;     // never decoded
+};
+Image read_image(const std::string& path, ImageFileDecoding* decoding = nullptr);
 
 // Writes by extension: .exr keeps every channel as 32-bit float; other formats get the first
 // three channels (the first alone for images with fewer) sRGB-encoded, clamped to [0,1] and

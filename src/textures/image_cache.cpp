@@ -6,7 +6,6 @@
 #include <mutex>
 #include <tuple>
 
-#include "image/image_input.h"
 
 namespace entropic {
 
@@ -25,28 +24,12 @@ std::optional<ImageEncoding> parse_image_encoding(const std::string& text) {
 
 namespace {
 
-// What read_image() did to the file's values: integer files are decoded from sRGB unless
-// their metadata calls them linear, and alpha never is.
-struct FileDecoding {
-  bool integer = false;
-  bool srgb_decoded = false;
-  int alpha = -1;
-};
-
-FileDecoding file_decoding(const std::string& path) {
-  auto in = open_image_input(path);  // read_image() has opened it already
-  const OIIO::ImageSpec& spec = in->spec();
-  bool linear = is_linear_colorspace(spec);
-  bool integer = !spec.format.is_floating_point();
-  return {integer, integer && !linear, spec.alpha_channel};
-}
-
 // Re-interprets the integer file values with `encoding` instead of what read_image() assumed.
-void reencode(Image& image, const FileDecoding& decoding, ImageEncoding encoding) {
+void reencode(Image& image, const ImageFileDecoding& decoding, ImageEncoding encoding) {
   const int nch = image.channel_count();
   std::vector<float>& data = image.data();
   for (size_t i = 0; i < data.size(); ++i) {
-    if (int(i % nch) == decoding.alpha) continue;
+    if (int(i % nch) == decoding.alpha_channel) continue;
     float stored = decoding.srgb_decoded ? srgb_encode(data[i]) : data[i];  // file value / max
     data[i] = encoding.kind == ImageEncoding::Kind::Linear ? stored
                                                            : std::pow(stored, encoding.gamma);
@@ -54,11 +37,10 @@ void reencode(Image& image, const FileDecoding& decoding, ImageEncoding encoding
 }
 
 Image load(const std::string& path, ImageEncoding encoding, const FileLoc& requested_at) {
-  Image image = read_image(path);
-  if (encoding.kind != ImageEncoding::Kind::SRGB) {
-    FileDecoding decoding = file_decoding(path);
-    if (decoding.integer) reencode(image, decoding, encoding);
-  }
+  ImageFileDecoding decoding;
+  Image image = read_image(path, &decoding);
+  if (encoding.kind != ImageEncoding::Kind::SRGB && decoding.integer)
+    reencode(image, decoding, encoding);
   warn_non_finite_texels(image, path, requested_at);
   return image;
 }
