@@ -32,8 +32,21 @@ class ImageFiles : public ::testing::Test {
   size_t file_count() const {
     return size_t(std::distance(fs::directory_iterator(dir_), fs::directory_iterator()));
   }
+  // read_image()'s message for a file of these bytes named bad.exr ("no error" if it reads).
+  std::string read_error(const std::string& bytes) const {
+    std::ofstream(path("bad.exr"), std::ios::binary) << bytes;
+    try {
+      read_image(path("bad.exr"));
+    } catch (const std::runtime_error& e) {
+      return e.what();
+    }
+    return "no error";
+  }
   fs::path dir_;
 };
+
+// A little-endian 32-bit field of an OpenEXR header.
+std::string le32(uint32_t v) { return {char(v), char(v >> 8), char(v >> 16), char(v >> 24)}; }
 
 TEST(Srgb, KnownPoints) {
   // The two branches of IEC 61966-2-1 meet at linear 0.0031308 = encoded 0.04045.
@@ -221,9 +234,6 @@ TEST_F(ImageFiles, ExrAttributeLargerThanTheFileIsAnError) {
   Image im = Image::rgb(4, 4);
   write_image(path("valid.exr"), im);
   EXPECT_NO_THROW(read_image(path("valid.exr")));  // every attribute of a real file fits
-  auto le32 = [](uint32_t v) {
-    return std::string{char(v), char(v >> 8), char(v >> 16), char(v >> 24)};
-  };
   std::string file = le32(20000630) + le32(2) + "compression" + '\0' + "compression" + '\0' +
                      le32(1) + '\0' + "huge" + '\0' + "opaque" + '\0' + le32(1879048192) +
                      std::string(100, 'x');
@@ -242,35 +252,23 @@ TEST_F(ImageFiles, ExrAttributeLargerThanTheFileIsAnError) {
 // Standard attributes are checked as OpenEXR's C++ library does (a displayWindow of another
 // type crashed OpenImageIO's reader over the core library), and windows must not be empty.
 TEST_F(ImageFiles, ExrStandardAttributesOfTheWrongTypeOrEmptyAreErrors) {
-  auto le32 = [](uint32_t v) {
-    return std::string{char(v), char(v >> 8), char(v >> 16), char(v >> 24)};
-  };
   auto header_with = [&](const std::string& attribute) {
     return le32(20000630) + le32(2) + attribute + std::string(64, '\0');
   };
-  auto message = [&](const std::string& file) {
-    std::ofstream(path("bad.exr"), std::ios::binary) << file;
-    try {
-      read_image(path("bad.exr"));
-    } catch (const std::runtime_error& e) {
-      return std::string(e.what());
-    }
-    return std::string("no error");
-  };
   std::string prefix = "cannot read image '" + path("bad.exr") + "': its OpenEXR attribute ";
-  EXPECT_EQ(message(header_with(std::string("displayWindow\0box@2i\0", 21) + le32(16) +
+  EXPECT_EQ(read_error(header_with(std::string("displayWindow\0box@2i\0", 21) + le32(16) +
                                 std::string(16, '\0'))),
             prefix + "'displayWindow' is not a box2i of 16 bytes");
-  EXPECT_EQ(message(header_with(std::string("dataWindow\0box2i\0", 17) + le32(16) + le32(0) +
+  EXPECT_EQ(read_error(header_with(std::string("dataWindow\0box2i\0", 17) + le32(16) + le32(0) +
                                 le32(0) + le32(uint32_t(-1)) + le32(3))),
             prefix + "'dataWindow' gives a window of 0 x 4 pixels");
-  EXPECT_EQ(message(header_with(std::string("tiles\0tiledesc\0", 15) + le32(9) + le32(0) +
+  EXPECT_EQ(read_error(header_with(std::string("tiles\0tiledesc\0", 15) + le32(9) + le32(0) +
                                 le32(4) + std::string(1, '\0'))),
             prefix + "'tiles' gives tiles of 0 x 4 pixels");
   // A million scanlines without compression are a million chunks: 8 MB of offsets in 64 bytes.
   std::string tall = std::string("dataWindow\0box2i\0", 17) + le32(16) + le32(0) + le32(0) +
                      le32(0) + le32(999999);
-  EXPECT_EQ(message(header_with(tall)),
+  EXPECT_EQ(read_error(header_with(tall)),
             "cannot read image '" + path("bad.exr") +
                 "': its OpenEXR header implies 1000000 chunks, whose offsets alone need 8000000 "
                 "bytes, but only 63 follow the header");
@@ -279,22 +277,12 @@ TEST_F(ImageFiles, ExrStandardAttributesOfTheWrongTypeOrEmptyAreErrors) {
 // Channel lists are checked entry by entry (a mutated list made OpenEXR's core library
 // allocate 200 MB for a 414-byte file): names, pixel types, sampling, and the list's end.
 TEST_F(ImageFiles, ExrChannelListsThatOpenExrRejectsAreErrors) {
-  auto le32 = [](uint32_t v) {
-    return std::string{char(v), char(v >> 8), char(v >> 16), char(v >> 24)};
-  };
   auto channel = [&](const std::string& name, uint32_t type, uint32_t xs, uint32_t ys) {
     return name + '\0' + le32(type) + std::string(4, '\0') + le32(xs) + le32(ys);
   };
   auto message = [&](const std::string& list) {
-    std::string file = le32(20000630) + le32(2) + "anyname" + '\0' + "chlist" + '\0' +
-                       le32(uint32_t(list.size())) + list + std::string(64, '\0');
-    std::ofstream(path("bad.exr"), std::ios::binary) << file;
-    try {
-      read_image(path("bad.exr"));
-    } catch (const std::runtime_error& e) {
-      return std::string(e.what());
-    }
-    return std::string("no error");
+    return read_error(le32(20000630) + le32(2) + "anyname" + '\0' + "chlist" + '\0' +
+                      le32(uint32_t(list.size())) + list + std::string(64, '\0'));
   };
   std::string prefix =
       "cannot read image '" + path("bad.exr") + "': its OpenEXR attribute 'anyname' is a channel list that ";
