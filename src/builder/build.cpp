@@ -5,6 +5,7 @@
 #include "cameras/motion_camera.h"
 #include "core/memory.h"
 #include "materials/albedo.h"
+#include "media/medium.h"
 #include "shapes/moving_mesh_geometry.h"
 #include "shapes/shape.h"
 #include "textures/texture.h"
@@ -141,9 +142,30 @@ std::vector<std::shared_ptr<Geometry>> moving(const ShapeEntity& s, ShapeContext
   return start;
 }
 
+// Every MakeNamedMedium of the scene, used or not (so that errors show when it loads).
+class MediumTable {
+ public:
+  explicit MediumTable(const SceneDescription& d) {
+    for (const auto& [name, e] : d.media)
+      media_[name] = medium_registry().create(
+          e.name, e.params, MediumContext{e.medium_to_world, d.search_directory}, e.loc);
+  }
+  const Medium* find(const MediumRef& ref) const {
+    return ref.name.empty() ? nullptr : media_.at(ref.name).get();
+  }
+  std::vector<std::shared_ptr<const Medium>> all() const {
+    std::vector<std::shared_ptr<const Medium>> r;
+    for (const auto& [name, m] : media_) r.push_back(m);
+    return r;
+  }
+
+ private:
+  std::map<std::string, std::shared_ptr<const Medium>> media_;
+};
+
 // Creates a shape's geometries and, for emitters, one area light per primitive.
 void add_shape(const SceneDescription& d, const ShapeEntity& s, const NamedTextures& textures,
-               MaterialTable& materials, std::vector<Primitive>& out,
+               MaterialTable& materials, const MediumTable& media, std::vector<Primitive>& out,
                std::vector<std::shared_ptr<Light>>* lights, bool* any_moving) {
   ShapeContext ctx{s.object_to_world, s.reverse_orientation, d.search_directory, s.loc};
   bool one_sided = shape_is_one_sided(s.params);
@@ -157,7 +179,9 @@ void add_shape(const SceneDescription& d, const ShapeEntity& s, const NamedTextu
   }
   auto material = materials.for_shape(s.material);
   for (auto& g : geometries) {
-    Primitive prim{g, material.get(), {}, one_sided, alpha, material->has_bsdf(), s.loc};
+    Primitive prim{g,     material.get(), {},    one_sided,
+                   alpha, material->has_bsdf(), s.loc,
+                   MediumInterface{media.find(s.inside_medium), media.find(s.outside_medium)}};
     if (s.area_light >= 0 && lights) {
       if (g->curves())  // pbrt-v4 cannot sample curves for lights either
         throw_error(s.loc, "curves cannot be area lights");
@@ -183,11 +207,12 @@ BuiltScene build_scene(const SceneDescription& d) {
   NamedTextures textures = create_textures(d);
   MaterialTable materials(d, textures);
   materials.create_all();
+  MediumTable media(d);
 
   std::vector<Primitive> world;
   bool any_moving = false;
   for (const ShapeEntity& s : d.shapes)
-    add_shape(d, s, textures, materials, world, &scene.lights, &any_moving);
+    add_shape(d, s, textures, materials, media, world, &scene.lights, &any_moving);
 
   std::map<std::string, std::vector<Primitive>> instances;
   for (const auto& [name, def] : d.instances) {
@@ -195,7 +220,7 @@ BuiltScene build_scene(const SceneDescription& d) {
     for (const ShapeEntity& s : def.shapes) {
       if (s.area_light >= 0)
         warn(s.loc, "area lights inside ObjectBegin are not supported; the shape does not emit");
-      add_shape(d, s, textures, materials, prims, nullptr, &any_moving);
+      add_shape(d, s, textures, materials, media, prims, nullptr, &any_moving);
     }
   }
   std::vector<InstancePlacement> placements;
@@ -224,6 +249,8 @@ BuiltScene build_scene(const SceneDescription& d) {
     throw_error(d.world_begin, "{} failed: {}", what, e.what());
   }
   scene.materials = materials.all();
+  scene.media = media.all();
+  scene.camera_medium = media.find(d.camera.medium);
   for (auto& light : scene.lights) {
     light->preprocess(scene.bounds());
     if (light->type() == LightType::Infinite) scene.infinite_lights.push_back(light.get());
@@ -253,9 +280,14 @@ BuiltScene build_scene(const SceneDescription& d) {
   scene.sampler = sampler_registry().create(name_or(d.sampler, kDefaultSampler), d.sampler.params,
                                             SamplerContext{scene.film->full_resolution()},
                                             d.sampler.loc);
-  built.integrator = integrator_registry().create(name_or(d.integrator, kDefaultIntegrator),
+  const char* default_integrator = d.media.empty() ? kDefaultIntegrator : kDefaultMediaIntegrator;
+  built.integrator = integrator_registry().create(name_or(d.integrator, default_integrator),
                                                   d.integrator.params, IntegratorContext{},
                                                   d.integrator.loc);
+  if (!d.media.empty() && !built.integrator->renders_media())
+    warn(d.media.begin()->second.loc,
+         "integrator '{}' does not render participating media; \"volpath\" does",
+         name_or(d.integrator, default_integrator));
   return built;
 }
 

@@ -10,10 +10,13 @@
 
 namespace entropic {
 
-// pbrt-v4's defaults for directives a scene leaves out ("volpath", pbrt-v4's default
-// integrator, is an alias of "path"). The command-line overrides need them too.
+// pbrt-v4's defaults for directives a scene leaves out. The command-line overrides need them
+// too. pbrt-v4's default integrator is "volpath"; entropic keeps "path" for scenes without
+// participating media (volpath weighs light and BSDF samples with another MIS heuristic, so
+// their images would change within noise) and picks "volpath" for those with media.
 inline constexpr const char* kDefaultSampler = "zsobol";
 inline constexpr const char* kDefaultIntegrator = "path";
+inline constexpr const char* kDefaultMediaIntegrator = "volpath";
 
 struct BuiltScene {
   Scene scene;

@@ -9,6 +9,17 @@ namespace entropic {
 
 class Material;
 class Light;
+class Medium;
+
+// The media on the two sides of a surface (pbrt-v4's MediumInterface): `inside` against the
+// geometric normal, `outside` along it. Null is vacuum.
+struct MediumInterface {
+  const Medium* inside = nullptr;
+  const Medium* outside = nullptr;
+  // Only a surface whose sides differ changes the medium of a ray that crosses it; any other
+  // (including one that names the same medium twice) leaves the ray in the medium it was in.
+  bool is_transition() const { return inside != outside; }
+};
 
 struct Ray {
   Point3 o;
@@ -34,6 +45,7 @@ struct SurfaceInteraction {
   float time = 0;        // the ray's time, which rays leaving the surface keep
   const Material* material = nullptr;   // null only for surfaces with no material at all
   const Light* area_light = nullptr;    // the emitter of this primitive, if it has one
+  const MediumInterface* media = nullptr;  // the primitive's media if they differ; null otherwise
   // Which primitive was hit: the index of its geometry among the scene's world primitives
   // and of the primitive in that geometry (for integrators that keep data per primitive,
   // such as radiosity's patches). Inside an instance, the instance's own indices.
@@ -49,6 +61,11 @@ struct SurfaceInteraction {
     Point3 o = offset_origin(target - p);
     Vec3 d = target - o;
     return Ray{o, d, 1 - kShadowEpsilon, time};
+  }
+  // The medium a ray leaving towards `w` travels in, when it arrived in `current`.
+  const Medium* medium_towards(const Vec3& w, const Medium* current) const {
+    if (!media) return current;
+    return dot(w, n) > 0 ? media->outside : media->inside;
   }
   Point3 offset_origin(const Vec3& w) const {
     float scale = kOffsetScale * std::max(1.0f, max_component(abs(p)));

@@ -197,6 +197,18 @@ std::vector<float> ParamDict::get_floats(const std::string& name) const {
   return r;
 }
 
+std::vector<RGB> ParamDict::get_rgbs(const std::string& name) const {
+  const Parameter* p = lookup(name, ParamType::RGB, "rgb");
+  std::vector<RGB> r;
+  if (!p) return r;
+  if (p->numbers.size() % 3)
+    throw_error(p->loc, "parameter '{}' needs a multiple of 3 values, has {}", name,
+                p->numbers.size());
+  for (size_t i = 0; i + 2 < p->numbers.size(); i += 3)
+    r.emplace_back(float(p->numbers[i]), float(p->numbers[i + 1]), float(p->numbers[i + 2]));
+  return r;
+}
+
 std::vector<Point2> ParamDict::get_point2s(const std::string& name) const {
   const Parameter* p = lookup(name, ParamType::Point2, "point2");
   std::vector<Point2> r;

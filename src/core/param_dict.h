@@ -80,6 +80,7 @@ class ParamDict {
   std::vector<Vec3> get_vector3s(const std::string& name) const;
   std::vector<Normal3> get_normals(const std::string& name) const;
   std::vector<std::string> get_strings(const std::string& name) const;
+  std::vector<RGB> get_rgbs(const std::string& name) const;  // an "rgb" parameter's triples
 
   // A colour from an `rgb`, `blackbody` or `spectrum` parameter, converted to linear sRGB.
   // `illuminant` selects blackbody normalisation for emitters (peak 1) as pbrt-v4 does.

@@ -44,6 +44,8 @@ class Integrator {
   virtual RenderStats render(Scene& scene, const RenderOptions& options) = 0;
   // Whether render() honours RenderOptions::export_mesh.
   virtual bool exports_mesh() const { return false; }
+  // Whether participating media change the image (other integrators ignore them).
+  virtual bool renders_media() const { return false; }
 };
 
 struct IntegratorContext {};

@@ -11,6 +11,18 @@
 
 namespace entropic {
 
+struct ChosenLightSample {
+  const Light* light;
+  LightLiSample li;
+  float pdf;  // of choosing the light and this point on it (solid angle)
+};
+
+// Draws a light and a point on it as seen from `ctx` (one 1D and one 2D sample, always, so
+// that dimensions stay aligned); nothing when the light sends nothing there.
+std::optional<ChosenLightSample> choose_light_sample(const LightSampler& lights,
+                                                     const LightSampleContext& ctx,
+                                                     Sampler& sampler);
+
 struct UnoccludedLightSample {
   RGB f_cos_L;      // BSDF * |cos| * incident radiance: the contribution times light_pdf
   Vec3 wi;          // towards the light
@@ -18,8 +30,8 @@ struct UnoccludedLightSample {
   bool is_delta;    // a point or directional light, which only light sampling can find
 };
 
-// Draws a light and a point on it (one 1D and one 2D sample, always, so that dimensions stay
-// aligned), or nothing when the light gives no visible contribution.
+// choose_light_sample() from a surface point, then its BSDF and a shadow ray: nothing when
+// the light gives no visible contribution.
 std::optional<UnoccludedLightSample> sample_one_light(const Scene& scene, const LightSampler& lights,
                                                       const SurfaceInteraction& si, const BSDF& bsdf,
                                                       Sampler& sampler, RayCounters& counters);

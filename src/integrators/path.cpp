@@ -137,8 +137,5 @@ const Registrar kRegistrar(
       return std::make_shared<PathIntegrator>(max_depth, ls, regularize);
     });
 
-// pbrt-v4's default integrator; entropic renders no participating media, so it is path tracing.
-const AliasRegistrar kVolPath(integrator_registry(), "volpath", "path");
-
 }  // namespace
 }  // namespace entropic

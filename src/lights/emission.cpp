@@ -6,8 +6,8 @@
 
 namespace entropic {
 
-RGB read_emission(const ParamDict& params, const std::string& name) {
-  RGB c = params.get_rgb(name, RGB(1), /*illuminant=*/true);
+RGB read_emission(const ParamDict& params, const std::string& name, RGB def) {
+  RGB c = params.get_rgb(name, def, /*illuminant=*/true);
   const Parameter* p = params.find(name);
   if (p && p->type != ParamType::RGB) {
     float y = c.luminance();

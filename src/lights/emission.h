@@ -9,10 +9,11 @@
 
 namespace entropic {
 
-// The colour parameter `name` (default "1 1 1", the illuminant's white). pbrt-v4 divides a
-// light's spectrum by its luminance unless it is given as RGB, so blackbody and spectrum
-// emitters have unit luminance before "scale" and "power" apply; RGB keeps its magnitude.
-RGB read_emission(const ParamDict& params, const std::string& name);
+// The colour parameter `name` (default `def`, the illuminant's white for lights). pbrt-v4
+// divides a light's spectrum by its luminance unless it is given as RGB, so blackbody and
+// spectrum emitters have unit luminance before "scale" and "power" apply; RGB keeps its
+// magnitude.
+RGB read_emission(const ParamDict& params, const std::string& name, RGB def = RGB(1));
 
 // pbrt-v4's "power" and "illuminance" parameters: if `name` is given and positive (pbrt-v4
 // ignores values <= 0), the factor that takes the light's current luminous amount

@@ -9,6 +9,7 @@
 #include "materials/dielectric_bxdf.h"
 #include "materials/diffuse_bxdf.h"
 #include "materials/diffuse_transmission_bxdf.h"
+#include "materials/henyey_greenstein.h"
 
 namespace entropic {
 namespace {
@@ -17,7 +18,7 @@ using bxdf_testing::chi2_test;
 using bxdf_testing::direction_deg;
 
 // Every configuration below is one test; the overall false-failure rate is held at 1e-3.
-constexpr int kTestCount = 4 + 8 + 10 * 2 + 4 + 4;
+constexpr int kTestCount = 4 + 8 + 10 * 2 + 4 + 4 + 5;
 constexpr int kSamples = 100000;
 const double kSignificance = bxdf_testing::sidak_significance(1e-3, kTestCount);
 
@@ -101,6 +102,25 @@ TEST(Chi2, DiffuseTransmission) {
 }
 
 // The test must be able to fail: a density that is slightly off is rejected.
+// The phase function of media (volpath) and of layered BSDFs' interiors: sample_p() must draw
+// directions with density p() over the whole sphere, for back, isotropic and forward scattering.
+TEST(Chi2, HenyeyGreenstein) {
+  uint64_t seed = 40;
+  for (float g : {-0.7f, -0.2f, 0.0f, 0.3f, 0.85f}) {
+    HenyeyGreenstein hg(g);
+    Vec3 wo = normalize(Vec3(0.3f, -0.5f, 0.8f));
+    auto sample = [&](float, Point2 u) -> std::optional<Vec3> {
+      PhaseSample s = hg.sample_p(wo, u);
+      EXPECT_NEAR(s.p, hg.p(wo, s.wi), 1e-3f * s.p) << "g " << g;
+      return s.wi;
+    };
+    auto pdf = [&](const Vec3& wi) { return double(hg.p(wo, wi)); };
+    bxdf_testing::Chi2Result r = chi2_test(sample, pdf, kSamples, ++seed);
+    EXPECT_EQ(r.failure, "") << "g " << g;
+    EXPECT_GT(r.p_value, kSignificance) << "g " << g << ": chi2 = " << r.statistic;
+  }
+}
+
 TEST(Chi2, RejectsAWrongDensity) {
   DiffuseBxDF bxdf(RGB(0.5f));
   Vec3 wo = direction_deg(30);

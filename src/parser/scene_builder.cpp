@@ -91,7 +91,7 @@ void SceneBuilder::camera(const std::string& name, ParamDict params, FileLoc loc
   if (!is_finite(camera_to_world.matrix()) || !is_finite(camera_to_world_end.matrix()))
     throw_error(loc, "the camera transformation (the CTM at Camera) is singular");
   scene_.camera = CameraEntity{{name, std::move(params), loc}, camera_to_world,
-                               camera_to_world_end};
+                               camera_to_world_end, state_.outside_medium};
   // pbrt-v4 names the camera's space for CoordSysTransform "camera".
   coordinate_systems_["camera"] = camera_to_world;
 }
@@ -350,17 +350,25 @@ void SceneBuilder::texture(const std::string& name, const std::string& type,
                     state_.ctm});
 }
 
-void SceneBuilder::make_named_medium(const std::string& name, ParamDict, FileLoc loc) {
-  if (auto it = media_.find(name); it != media_.end())
-    throw_error(loc, "medium '{}' is already defined at {}", name, it->second.to_string());
-  media_[name] = loc;
-  warn(loc, "participating media are not rendered; medium '{}' is ignored", name);
+// pbrt-v4 allows media before WorldBegin (the camera's) and after it.
+void SceneBuilder::make_named_medium(const std::string& name, ParamDict params, FileLoc loc) {
+  if (auto it = scene_.media.find(name); it != scene_.media.end())
+    throw_error(loc, "medium '{}' is already defined at {}", name, it->second.loc.to_string());
+  ParamDict merged = with_defaults(std::move(params), state_.medium_defaults);
+  const Parameter* type = merged.find("type");
+  if (!type) throw_error(loc, "medium '{}' needs a \"string type\" parameter", name);
+  if (type->type != ParamType::String || type->strings.size() != 1)
+    throw_error(type->loc, "the 'type' of medium '{}' must be one string", name);
+  std::string medium_type = type->strings[0];
+  merged.remove("type");
+  scene_.media[name] = MediumEntity{{medium_type, std::move(merged), loc}, state_.ctm};
 }
 
+// The names are checked once the whole file is read (check_references), as materials are.
 void SceneBuilder::medium_interface(const std::string& inside, const std::string& outside,
                                     FileLoc loc) {
-  if (!inside.empty() || !outside.empty())
-    warn(loc, "participating media are not rendered; MediumInterface is ignored");
+  state_.inside_medium = MediumRef{inside, loc};
+  state_.outside_medium = MediumRef{outside, loc};
 }
 
 // ---- Scene content -----------------------------------------------------------------------
@@ -372,7 +380,9 @@ void SceneBuilder::shape(const std::string& name, ParamDict params, FileLoc loc)
                 state_.ctm_end,
                 state_.reverse_orientation,
                 state_.material,
-                -1};
+                -1,
+                state_.inside_medium,
+                state_.outside_medium};
   if (!open_instance_) {
     s.area_light = state_.area_light;
     scene_.shapes.push_back(std::move(s));
@@ -469,9 +479,19 @@ void SceneBuilder::check_references() const {
     if (m.index < 0 && !m.named.empty() && !scene_.named_materials.count(m.named))
       throw_error(m.loc, "named material '{}' is not defined", m.named);
   };
-  for (const ShapeEntity& s : scene_.shapes) check_material(s);
+  auto check_medium = [&](const MediumRef& m) {
+    if (!m.name.empty() && !scene_.media.count(m.name))
+      throw_error(m.loc, "medium '{}' is not defined (MakeNamedMedium)", m.name);
+  };
+  auto check_shape = [&](const ShapeEntity& s) {
+    check_material(s);
+    check_medium(s.inside_medium);
+    check_medium(s.outside_medium);
+  };
+  for (const ShapeEntity& s : scene_.shapes) check_shape(s);
   for (const auto& [name, def] : scene_.instances)
-    for (const ShapeEntity& s : def.shapes) check_material(s);
+    for (const ShapeEntity& s : def.shapes) check_shape(s);
+  check_medium(scene_.camera.medium);
 }
 
 SceneDescription read_scene_file(const std::string& path, const ImportOptions& options) {

@@ -79,6 +79,7 @@ class SceneBuilder : public ParserTarget {
     bool reverse_orientation = false;
     MaterialRef material;
     int area_light = -1;
+    MediumRef inside_medium, outside_medium;  // MediumInterface
     // Attribute "shape" | "light" | "material" | "medium" | "texture" defaults.
     std::vector<Parameter> shape_defaults, light_defaults, material_defaults, medium_defaults,
         texture_defaults;
@@ -112,7 +113,6 @@ class SceneBuilder : public ParserTarget {
   std::vector<std::map<std::string, Transform>> coordinate_systems_before_import_;
   InstanceDefinition* open_instance_ = nullptr;           // between ObjectBegin and ObjectEnd
   std::set<std::pair<bool, std::string>> texture_names_;  // (is_float, name)
-  std::map<std::string, FileLoc> media_;
   bool warned_not_animated_ = false;
 };
 

@@ -325,22 +325,34 @@ TEST(SceneBuilder, LightSources) {
   EXPECT_EQ(s.shapes[2].area_light, 1);
 }
 
-TEST(SceneBuilder, MediaAreParsedAndIgnoredWithAWarning) {
-  testing::internal::CaptureStderr();
+// Media keep their type, parameters and CTM; shapes and the camera the MediumInterface current
+// at their directive (the camera its outside); names are checked once the file is read.
+TEST(SceneBuilder, MediaAndMediumInterfacesAreRecorded) {
   SceneDescription s = build(
-      "MakeNamedMedium \"fog\" \"string type\" \"homogeneous\"\n"
-      "MediumInterface \"\" \"\"\nMediumInterface \"fog\" \"\"\nWorldBegin Shape \"a\"\n",
+      "MediumInterface \"\" \"fog\"\nCamera \"perspective\"\n"
+      "WorldBegin\nTranslate 0 2 0\n"
+      "MakeNamedMedium \"fog\" \"string type\" \"homogeneous\" \"float g\" [ 0.5 ]\n"
+      "Shape \"a\"\nMediumInterface \"fog\" \"\"\nShape \"b\"\n",
       "media.pbrt");
-  EXPECT_EQ(testing::internal::GetCapturedStderr(),
-            "media.pbrt:1:1: warning: participating media are not rendered; medium 'fog' is "
-            "ignored\n"
-            "media.pbrt:3:1: warning: participating media are not rendered; MediumInterface is "
-            "ignored\n");
-  EXPECT_EQ(s.shapes.size(), 1u);
-  testing::internal::CaptureStderr();
-  EXPECT_EQ(error_of("MakeNamedMedium \"a\"\nMakeNamedMedium \"a\""),
+  ASSERT_EQ(s.media.count("fog"), 1u);
+  const MediumEntity& fog = s.media.at("fog");
+  EXPECT_EQ(fog.name, "homogeneous");
+  EXPECT_FALSE(fog.params.has("type"));
+  EXPECT_TRUE(fog.params.has("g"));
+  expect_point(fog.medium_to_world, {0, 0, 0}, {0, 2, 0});
+  EXPECT_EQ(s.camera.medium.name, "fog");
+  ASSERT_EQ(s.shapes.size(), 2u);
+  EXPECT_EQ(s.shapes[0].inside_medium.name, "");
+  EXPECT_EQ(s.shapes[0].outside_medium.name, "fog");  // still the one before Camera
+  EXPECT_EQ(s.shapes[1].inside_medium.name, "fog");
+  EXPECT_EQ(s.shapes[1].outside_medium.name, "");
+  EXPECT_EQ(error_of("MakeNamedMedium \"a\" \"string type\" \"homogeneous\"\n"
+                     "MakeNamedMedium \"a\" \"string type\" \"homogeneous\""),
             "t.pbrt:2:1: error: medium 'a' is already defined at t.pbrt:1:1");
-  testing::internal::GetCapturedStderr();
+  EXPECT_EQ(error_of("MakeNamedMedium \"a\"\n"),
+            "t.pbrt:1:1: error: medium 'a' needs a \"string type\" parameter");
+  EXPECT_EQ(error_of("WorldBegin\nMediumInterface \"smoke\" \"\"\nShape \"a\"\n"),
+            "t.pbrt:2:1: error: medium 'smoke' is not defined (MakeNamedMedium)");
 }
 
 TEST(SceneBuilder, OverflowingAndCollapsingTransformationsAreErrors) {

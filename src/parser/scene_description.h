@@ -18,9 +18,20 @@ struct SceneEntity {
   FileLoc loc;
 };
 
+// Media by their MakeNamedMedium names, as the graphics state refers to them; empty: vacuum.
+struct MediumRef {
+  std::string name;
+  FileLoc loc;  // the MediumInterface directive that named it
+};
+
 struct CameraEntity : SceneEntity {
   Transform camera_to_world;      // inverse of the CTM at the Camera directive
   Transform camera_to_world_end;  // the same at TransformTimes' end (a moving camera)
+  MediumRef medium;               // the outside medium current at Camera
+};
+
+struct MediumEntity : SceneEntity {  // name = medium type ("homogeneous", ...)
+  Transform medium_to_world;         // the CTM at MakeNamedMedium
 };
 
 struct LightEntity : SceneEntity {
@@ -50,6 +61,7 @@ struct ShapeEntity : SceneEntity {
   bool reverse_orientation = false;
   MaterialRef material;
   int area_light = -1;  // into SceneDescription::area_lights
+  MediumRef inside_medium, outside_medium;  // the MediumInterface current at Shape
 };
 
 struct InstanceDefinition {
@@ -79,6 +91,7 @@ struct SceneDescription {
   std::vector<TextureEntity> textures;  // in declaration order (later ones may use earlier ones)
   std::vector<MaterialEntity> materials;
   std::map<std::string, MaterialEntity> named_materials;
+  std::map<std::string, MediumEntity> media;  // MakeNamedMedium, by name
   std::vector<ShapeEntity> shapes;
   std::vector<LightEntity> lights;
   std::vector<SceneEntity> area_lights;

@@ -347,6 +347,7 @@ std::optional<SurfaceInteraction> EmbreeScene::intersect(const Ray& ray) const {
   si.primitive_index = rh.hit.primID;
   si.material = primitive->material;
   si.area_light = primitive->area_lights.empty() ? nullptr : primitive->area_lights[prim];
+  si.media = primitive->media.is_transition() ? &primitive->media : nullptr;
   return si;
 }
 

@@ -29,6 +29,7 @@ struct Primitive {
   // intersect() still reports them (the integrator continues the ray through).
   bool blocks_shadow_rays = true;
   FileLoc loc = {};  // the Shape directive, for messages about the primitive after the build
+  MediumInterface media = {};  // the MediumInterface current at the Shape directive
 };
 
 // A primitive with where it sits: instanced ones are in instance space.

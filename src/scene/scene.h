@@ -10,6 +10,7 @@
 #include "filters/filter.h"
 #include "lights/light.h"
 #include "materials/material.h"
+#include "media/medium.h"
 #include "samplers/sampler.h"
 #include "scene/embree_scene.h"
 
@@ -25,6 +26,8 @@ struct Scene {
   std::vector<std::shared_ptr<Light>> lights;     // every light, area lights included
   std::vector<const Light*> infinite_lights;      // those whose Le() rays see on escaping
   std::vector<std::shared_ptr<const Material>> materials;  // owners of what hits point to
+  std::vector<std::shared_ptr<const Medium>> media;  // owners of what interfaces point to
+  const Medium* camera_medium = nullptr;  // where camera rays start (null: vacuum)
   std::unique_ptr<EmbreeScene> geometry;
   // Something moves (a mesh or the camera): camera samples then take a time, one more
   // sampler dimension (static scenes keep their samples as they were).

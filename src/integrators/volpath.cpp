@@ -1,0 +1,317 @@
+// "volpath": volumetric path tracing as pbrt-v4's VolPathIntegrator does it. Distances in
+// media are sampled by delta tracking against the media's majorants (null collisions where
+// the real extinction is lower); next-event estimation reaches lights through media by ratio
+// tracking, and through surfaces without a BSDF, each segment a query to Embree. Chromatic
+// media (RGB coefficients) are handled with pbrt-v4's spectral MIS in RGB: one "hero" channel,
+// chosen per camera ray, samples distances and events, and the path keeps the ratios r_u
+// (unidirectional) and r_l (light sampling) of every channel's path density to the hero's,
+// so that a contribution divided by their channel average is the one-sample balance
+// heuristic over the three channels and over light and BSDF/phase sampling.
+//
+// On surfaces it does what "path" does, except that light and BSDF samples are combined with
+// the balance heuristic (pbrt-v4's volpath does so through r_u and r_l) where path uses the
+// power heuristic: the two agree within noise on scenes without media, not bitwise.
+#include <cstring>
+#include <optional>
+
+#include "core/rng.h"
+#include "integrators/light_sample.h"
+#include "integrators/ray_integrator.h"
+#include "lights/light_sampler.h"
+#include "media/majorant_tracking.h"
+#include "scene/scene.h"
+
+namespace entropic {
+namespace {
+
+uint64_t float_bits(float f) {
+  uint32_t u;
+  std::memcpy(&u, &f, sizeof u);
+  return u;
+}
+
+// The stream of a tracking walk: a pure function of a sampler value and the ray.
+PCG32 walk_rng(float u, const Ray& ray) {
+  return PCG32(hash_values({float_bits(u), float_bits(ray.o.x), float_bits(ray.o.y),
+                            float_bits(ray.o.z)}),
+               hash_values({float_bits(ray.d.x), float_bits(ray.d.y), float_bits(ray.d.z)}));
+}
+
+// A point that scatters light: on a surface (with its BSDF) or in a medium (with its phase
+// function). `medium` is the medium the path reached it in.
+struct ScatterVertex {
+  LightSampleContext ctx;
+  Vec3 wo;
+  float time;
+  const Medium* medium;
+  const SurfaceInteraction* si = nullptr;  // with bsdf; null in a medium
+  const BSDF* bsdf = nullptr;
+  const HenyeyGreenstein* phase = nullptr;
+
+  // The scattered fraction towards wi (BSDF |cos| or phase value) and its sampling density.
+  std::pair<RGB, float> scatter(const Vec3& wi) const {
+    if (bsdf) return {bsdf->f(wo, wi) * abs_dot(wi, si->ns), bsdf->pdf(wo, wi)};
+    float p = phase->p(wo, wi);
+    return {RGB(p), p};
+  }
+  // The shadow ray towards `target` and the medium it starts in.
+  std::pair<Ray, const Medium*> ray_to(const Point3& target) const {
+    if (si) return {si->spawn_ray_to(target), si->medium_towards(target - si->p, medium)};
+    return {Ray{ctx.p, target - ctx.p, 1 - SurfaceInteraction::kShadowEpsilon, time}, medium};
+  }
+};
+
+class VolPathIntegrator final : public RayIntegrator {
+ public:
+  VolPathIntegrator(int max_depth, std::string light_sampler, bool regularize)
+      : max_depth_(max_depth),
+        light_sampler_kind_(std::move(light_sampler)),
+        regularize_(regularize) {}
+
+  bool renders_media() const override { return true; }
+  RGB Li(const Scene& scene, const Ray& camera_ray, Sampler& sampler, ScratchBuffer& scratch,
+         RayCounters& counters, FirstHit* first_hit) const override;
+
+ protected:
+  void prepare(const Scene& scene) override {
+    light_sampler_ = make_light_sampler(light_sampler_kind_, scene.lights);
+  }
+
+ private:
+  // One light sample from `v`, MIS-weighted; `beta` and `r_p` are the path's throughput and
+  // ratios up to v.
+  RGB sample_direct(const Scene& scene, const ScatterVertex& v, Sampler& sampler,
+                    RayCounters& counters, const RGB& beta, const RGB& r_p, int channel) const;
+  // Ratio-tracking transmittance along `ray` (segment to its tmax) through every surface
+  // without a BSDF; zero if a surface with one blocks it. Multiplies the ratios of the
+  // tracking's own sampling into r_u and r_l.
+  RGB transmittance(const Scene& scene, Ray ray, const Medium* medium, const Point3& target,
+                    int channel, RGB* r_u, RGB* r_l, RayCounters& counters) const;
+
+  int max_depth_;
+  std::string light_sampler_kind_;
+  bool regularize_;
+  std::unique_ptr<LightSampler> light_sampler_;
+};
+
+RGB VolPathIntegrator::transmittance(const Scene& scene, Ray ray, const Medium* medium,
+                                     const Point3& target, int channel, RGB* r_u, RGB* r_l,
+                                     RayCounters& counters) const {
+  ++counters.shadow_rays;
+  if (scene.media.empty()) return scene.occluded(ray) ? RGB(0) : RGB(1);  // one query suffices
+  RGB T_ray(1);
+  PCG32 rng = walk_rng(0.5f, ray);
+  for (;;) {
+    std::optional<SurfaceInteraction> si = scene.intersect(ray);
+    if (si && si->material && si->material->has_bsdf()) return RGB(0);
+    if (medium) {
+      float tmax = si ? si->t : ray.tmax;
+      RGB T_maj = sample_majorant_collisions(
+          *medium, ray, tmax, rng.uniform(), rng, channel, [&](const MediumCollision& c) {
+            RGB sigma_n = clamp_zero(c.sigma_maj - c.props.sigma_a - c.props.sigma_s);
+            float pdf = c.T_maj[channel] * c.sigma_maj[channel];
+            T_ray *= c.T_maj * sigma_n / pdf;
+            *r_l *= c.T_maj * c.sigma_maj / pdf;
+            *r_u *= c.T_maj * sigma_n / pdf;
+            // Russian roulette on estimates that became small (pbrt-v4's 0.05 and 3/4).
+            RGB Tr = T_ray / (*r_l + *r_u).average();
+            if (Tr.max_component() < 0.05f) {
+              if (rng.uniform() < 0.75f)
+                T_ray = RGB(0);
+              else
+                T_ray = T_ray / 0.25f;
+            }
+            return !T_ray.is_black();
+          });
+      if (T_maj[channel] == 0) return RGB(0);
+      T_ray *= T_maj / T_maj[channel];
+      *r_l *= T_maj / T_maj[channel];
+      *r_u *= T_maj / T_maj[channel];
+    }
+    if (T_ray.is_black()) return RGB(0);
+    if (!si) return T_ray;
+    medium = si->medium_towards(ray.d, medium);
+    ray = si->spawn_ray_to(target);
+    ++counters.shadow_rays;
+  }
+}
+
+RGB VolPathIntegrator::sample_direct(const Scene& scene, const ScatterVertex& v,
+                                     Sampler& sampler, RayCounters& counters, const RGB& beta,
+                                     const RGB& r_p, int channel) const {
+  auto chosen = choose_light_sample(*light_sampler_, v.ctx, sampler);
+  if (!chosen) return RGB(0);
+  const LightLiSample& ls = chosen->li;
+  auto [f, scatter_pdf] = v.scatter(ls.wi);
+  if (f.is_black()) return RGB(0);
+  auto [ray, medium] = v.ray_to(ls.p_light);
+  RGB r_u(1), r_l(1);
+  RGB T = transmittance(scene, ray, medium, ls.p_light, channel, &r_u, &r_l, counters);
+  if (T.is_black()) return RGB(0);
+  r_l *= r_p * chosen->pdf;
+  r_u *= r_p * scatter_pdf;
+  RGB contribution = beta * f * T * ls.L;
+  if (chosen->light->is_delta()) return contribution / r_l.average();
+  return contribution / (r_l + r_u).average();
+}
+
+RGB VolPathIntegrator::Li(const Scene& scene, const Ray& camera_ray, Sampler& sampler,
+                          ScratchBuffer& scratch, RayCounters& counters,
+                          FirstHit* first_hit) const {
+  RGB L(0), beta(1), r_u(1), r_l(1);
+  Ray ray = camera_ray;
+  const Medium* medium = scene.camera_medium;
+  const int channel = std::min(2, int(3 * hash_float(camera_ray.o, camera_ray.d)));
+  int depth = 0;
+  bool specular_bounce = false, any_non_specular_bounce = false;
+  float eta_scale = 1;
+  LightSampleContext prev_ctx;
+
+  // Emission found by BSDF or phase sampling, weighted against sampling that light directly.
+  auto add_emission = [&](const RGB& Le, const Light* light, const SurfaceInteraction* hit) {
+    if (depth == 0 || specular_bounce) {
+      L += beta * Le / r_u.average();
+      return;
+    }
+    float light_pdf = light_sampler_->pmf(light) * light->pdf_li(prev_ctx, ray.d, hit);
+    L += beta * Le / (r_u + r_l * light_pdf).average();
+  };
+
+  for (;;) {
+    ++counters.rays;
+    std::optional<SurfaceInteraction> si = scene.intersect(ray);
+    if (medium) {
+      bool scattered = false, terminated = false;
+      float u_walk = sampler.get_1d(), u = sampler.get_1d();
+      PCG32 rng = walk_rng(u_walk, ray);
+      RGB T_maj = sample_majorant_collisions(
+          *medium, ray, si ? si->t : kInfinity, u, rng, channel, [&](const MediumCollision& c) {
+            const MediumProperties& mp = c.props;
+            float pdf_maj = c.T_maj[channel] * c.sigma_maj[channel];
+            if (depth < max_depth_ && !mp.Le.is_black()) {
+              RGB r_e = r_u * c.sigma_maj * c.T_maj / pdf_maj;
+              if (!r_e.is_black())
+                L += beta * c.T_maj / pdf_maj * mp.sigma_a * mp.Le / r_e.average();
+            }
+            float p_absorb = mp.sigma_a[channel] / c.sigma_maj[channel];
+            float p_scatter = mp.sigma_s[channel] / c.sigma_maj[channel];
+            float um = rng.uniform() * std::max(1.0f, p_absorb + p_scatter);
+            if (um < p_absorb) {
+              terminated = true;
+              return false;
+            }
+            if (um < p_absorb + p_scatter) {  // a real scattering event
+              if (depth++ >= max_depth_) {
+                terminated = true;
+                return false;
+              }
+              float pdf = c.T_maj[channel] * mp.sigma_s[channel];
+              beta *= c.T_maj * mp.sigma_s / pdf;
+              r_u *= c.T_maj * mp.sigma_s / pdf;
+              if (beta.is_black() || r_u.is_black()) return false;
+              Vec3 wo = -normalize(ray.d);
+              ScatterVertex v{{c.p, Normal3(0, 0, 0), Normal3(0, 0, 0)}, wo, ray.time, medium};
+              v.phase = &medium->phase();
+              L += sample_direct(scene, v, sampler, counters, beta, r_u, channel);
+              PhaseSample ps = medium->phase().sample_p(wo, sampler.get_2d());
+              // Henyey-Greenstein sampling is exact: p / pdf = 1 leaves beta alone.
+              r_l = r_u / ps.p;
+              prev_ctx = v.ctx;
+              ray = Ray{c.p, ps.wi, kInfinity, ray.time};
+              scattered = true;
+              specular_bounce = false;
+              any_non_specular_bounce = true;
+              return false;
+            }
+            RGB sigma_n = clamp_zero(c.sigma_maj - mp.sigma_a - mp.sigma_s);  // a null collision
+            float pdf = c.T_maj[channel] * sigma_n[channel];
+            if (pdf == 0) {
+              beta = RGB(0);
+              return false;
+            }
+            beta *= c.T_maj * sigma_n / pdf;
+            r_u *= c.T_maj * sigma_n / pdf;
+            r_l *= c.T_maj * c.sigma_maj / pdf;
+            return !beta.is_black() && !r_u.is_black();
+          });
+      if (terminated || beta.is_black() || r_u.is_black()) return L;
+      if (scattered) continue;
+      if (T_maj[channel] == 0) return L;
+      beta *= T_maj / T_maj[channel];
+      r_u *= T_maj / T_maj[channel];
+      r_l *= T_maj / T_maj[channel];
+    }
+
+    if (!si) {
+      for (const Light* light : scene.infinite_lights) {
+        RGB Le = light->Le(ray);
+        if (!Le.is_black()) add_emission(Le, light, nullptr);
+      }
+      break;
+    }
+    record_first_hit(first_hit, *si, ray);
+    if (si->area_light) {
+      RGB Le = si->area_light->L(si->p, si->n, si->uv, si->wo);
+      if (!Le.is_black()) add_emission(Le, si->area_light, &*si);
+    }
+
+    BSDF bsdf = surface_bsdf(*si, scratch);
+    if (!bsdf) {  // an interface: the ray goes on, into the medium behind it
+      medium = si->medium_towards(ray.d, medium);
+      ray = si->spawn_ray(ray.d);
+      continue;
+    }
+    if (depth++ == max_depth_) break;
+    if (regularize_ && any_non_specular_bounce) bsdf.regularize();
+
+    if (!bsdf.is_specular_only()) {
+      ScatterVertex v{{si->p, si->n, si->ns}, si->wo, si->time, medium, &*si, &bsdf};
+      L += sample_direct(scene, v, sampler, counters, beta, r_u, channel);
+    }
+
+    float uc = sampler.get_1d();
+    Point2 u = sampler.get_2d();
+    auto bs = bsdf.sample_f(si->wo, uc, u);
+    if (!bs) break;
+    beta *= bs->f * (abs_dot(bs->wi, si->ns) / bs->pdf);
+    r_l = r_u / (bs->pdf_is_proportional ? bsdf.pdf(si->wo, bs->wi) : bs->pdf);
+    specular_bounce = bs->is_specular();
+    any_non_specular_bounce |= !specular_bounce;
+    if (bs->is_transmission()) eta_scale *= sqr(bs->eta);
+    prev_ctx = LightSampleContext{si->p, si->n, si->ns};
+    medium = si->medium_towards(bs->wi, medium);
+    ray = si->spawn_ray(bs->wi);
+
+    // Russian roulette on the throughput without the radiance scaling of refraction.
+    RGB rr_beta = beta * eta_scale / r_u.average();
+    if (rr_beta.max_component() < 1 && depth > 1) {
+      float q = std::max(0.0f, 1 - rr_beta.max_component());
+      if (sampler.get_1d() < q) break;
+      beta = beta / (1 - q);
+    }
+    if (beta.is_black()) break;
+  }
+  return L;
+}
+
+const Registrar kRegistrar(
+    integrator_registry(),
+    PluginInfo{"", "volpath",
+               "Volumetric path tracing: delta and ratio tracking, spectral MIS in RGB, NEE",
+               {{"maxdepth", "integer", "5", "maximum number of scattering events"},
+                {"lightsampler", "string", "bvh",
+                 "how lights are chosen: uniform, power, or bvh (entropic: same as power)"},
+                {"regularize", "bool", "false",
+                 "roughen near-specular BSDFs after the first non-specular bounce (biased)"}}},
+    [](const ParamDict& params, const IntegratorContext&) -> std::shared_ptr<Integrator> {
+      int max_depth = params.get_int("maxdepth", 5);
+      if (max_depth < 0) throw_error(params.find("maxdepth")->loc, "'maxdepth' must be >= 0");
+      std::string ls = params.get_string("lightsampler", "bvh");
+      if (ls != "uniform" && ls != "power" && ls != "bvh")
+        throw_error(params.find("lightsampler")->loc,
+                    "unknown light sampler '{}'; valid: uniform, power, bvh", ls);
+      return std::make_shared<VolPathIntegrator>(max_depth, ls, params.get_bool("regularize", false));
+    });
+
+}  // namespace
+}  // namespace entropic

@@ -1,0 +1,50 @@
+#include "media/majorant_tracking.h"
+
+#include <cmath>
+
+namespace entropic {
+
+namespace {
+// exp(-sigma dt) per channel, with a channel of zero majorant transparent even over an
+// infinite distance (where 0 * inf would give NaN).
+RGB transmittance(const RGB& sigma, float dt) {
+  RGB T;
+  for (int c = 0; c < 3; ++c) T[c] = sigma[c] > 0 ? std::exp(-sigma[c] * dt) : 1.0f;
+  return T;
+}
+}  // namespace
+
+RGB sample_majorant_collisions(const Medium& medium, Ray ray, float tmax, float u, PCG32& rng,
+                               int channel, const CollisionHandler& handle) {
+  float len = length(ray.d);
+  tmax *= len;
+  ray.d = ray.d / len;
+  RGB T_maj(1);
+  bool stopped = false;
+  medium.majorants(ray, tmax, [&](const MajorantSegment& seg) {
+    float sigma = seg.sigma_maj[channel];
+    if (sigma == 0) {  // nothing to collide with in this channel: pass the segment whole
+      T_maj *= transmittance(seg.sigma_maj, seg.t1 - seg.t0);
+      return true;
+    }
+    for (float t0 = seg.t0;;) {
+      float t = t0 - std::log1p(-u) / sigma;
+      u = rng.uniform();
+      if (!(t < seg.t1)) {  // past the segment: on to the next one
+        T_maj *= transmittance(seg.sigma_maj, seg.t1 - t0);
+        return true;
+      }
+      T_maj *= transmittance(seg.sigma_maj, t - t0);
+      Point3 p = ray.at(t);
+      if (!handle(MediumCollision{p, medium.at(p), seg.sigma_maj, T_maj})) {
+        stopped = true;
+        return false;
+      }
+      T_maj = RGB(1);
+      t0 = t;
+    }
+  });
+  return stopped ? RGB(1) : T_maj;
+}
+
+}  // namespace entropic

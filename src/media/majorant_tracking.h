@@ -1,0 +1,32 @@
+// pbrt-v4's SampleT_maj: the common walk of delta tracking, ratio tracking and their
+// spectral-MIS variants. Tentative collisions are drawn along a ray with density
+// sigma_maj[c] exp(-sigma_maj[c] t) of one colour channel c, segment by segment of the
+// medium's majorants; at each, the caller sees the medium there and the majorant
+// transmittance of all three channels since the previous collision, and decides whether the
+// walk goes on (a null collision) or stops (absorption, scattering, a zero estimate).
+#pragma once
+
+#include <functional>
+
+#include "core/rng.h"
+#include "media/medium.h"
+
+namespace entropic {
+
+struct MediumCollision {
+  Point3 p;
+  MediumProperties props;
+  RGB sigma_maj;  // the majorant of the segment holding p
+  RGB T_maj;      // exp(-sigma_maj * distance) since the previous collision (or the ray's start)
+};
+
+// Returns false to stop the walk.
+using CollisionHandler = std::function<bool(const MediumCollision&)>;
+
+// Walks `ray` (any direction length; tmax in its units) through `medium`. `u` draws the first
+// distance, `rng` the others. Returns the majorant transmittance from the last collision to
+// tmax, or all ones if the handler stopped the walk.
+RGB sample_majorant_collisions(const Medium& medium, Ray ray, float tmax, float u, PCG32& rng,
+                               int channel, const CollisionHandler& handle);
+
+}  // namespace entropic
