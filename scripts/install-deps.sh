@@ -9,6 +9,7 @@ packages=(
   libembree-dev libopenimageio-dev libopenexr-dev libimath-dev libosd-dev libtbb-dev
   libcli11-dev libfmt-dev libgtest-dev libboost-math-dev libboost-random-dev zlib1g-dev
   libtomlplusplus-dev nlohmann-json3-dev
+  libnanovdb-dev libblosc-dev  # the nanovdb medium (header-only NanoVDB; blosc-compressed files)
   chromium  # the regression report's browser test (test/regress_report_test.cpp)
 )
 if [ "${1:-}" = "--fuzz" ]; then packages+=(clang); fi

@@ -4,6 +4,11 @@
 
 #include <cmath>
 
+#include <nanovdb/util/GridBuilder.h>
+#include <nanovdb/util/IO.h>
+
+#include <filesystem>
+
 #include "core/rng.h"
 #include "core/test_params.h"
 #include "media/majorant_tracking.h"
@@ -78,20 +83,21 @@ TEST(Media, HomogeneousTransmittanceIsBeerLambert) {
   }
 }
 
-// Every density of a grid lies under the majorant of the segment that holds it, along rays in
-// every direction, and the segments tile the ray's part inside the box without gaps.
-TEST(Media, GridDensitiesLieUnderTheirMajorants) {
-  Transform to_world = Transform::rotate(30, Vec3(1, 1, 0)) * Transform::scale(1, 2, 0.5f);
-  auto medium = random_grid(to_world);
+// Every density of `medium` lies under the majorant of the segment that holds it, along 400
+// random rays through points of the medium-space box [lo, hi] (placed by `to_world`), and the
+// segments tile the ray's part inside the box without gaps.
+void expect_under_majorants(const Medium& medium, const Point3& lo, const Point3& hi,
+                            const Transform& to_world) {
   PCG32 rng(5, 9);
   int checked = 0;
   for (int r = 0; r < 400; ++r) {
-    Point3 target = to_world.point(Point3(-1 + 2 * rng.uniform(), 3 * rng.uniform(),
-                                          2 + 0.5f * rng.uniform()));
+    Vec3 e = hi - lo;
+    Point3 target = to_world.point(
+        lo + Vec3(e.x * rng.uniform(), e.y * rng.uniform(), e.z * rng.uniform()));
     Vec3 d = normalize(Vec3(rng.uniform() - 0.5f, rng.uniform() - 0.5f, rng.uniform() - 0.5f));
     Ray ray{target - d * 10, d};
     float previous_end = -1;
-    medium->majorants(ray, 20, [&](const MajorantSegment& seg) {
+    medium.majorants(ray, 20, [&](const MajorantSegment& seg) {
       EXPECT_LE(seg.t0, seg.t1);
       if (previous_end >= 0) {
         EXPECT_NEAR(seg.t0, previous_end, 1e-4f);
@@ -99,7 +105,7 @@ TEST(Media, GridDensitiesLieUnderTheirMajorants) {
       previous_end = seg.t1;
       for (int k = 0; k <= 16; ++k) {
         float t = seg.t0 + (seg.t1 - seg.t0) * (k / 16.0f);
-        MediumProperties mp = medium->at(ray.at(t));
+        MediumProperties mp = medium.at(ray.at(t));
         RGB sigma_t = mp.sigma_a + mp.sigma_s;
         for (int c = 0; c < 3; ++c) EXPECT_LE(sigma_t[c], seg.sigma_maj[c] * (1 + 1e-5f) + 1e-6f);
         ++checked;
@@ -109,6 +115,11 @@ TEST(Media, GridDensitiesLieUnderTheirMajorants) {
     EXPECT_GE(previous_end, 0) << "the ray through a point of the box met no segment";
   }
   EXPECT_GT(checked, 400 * 17);
+}
+
+TEST(Media, GridDensitiesLieUnderTheirMajorants) {
+  Transform to_world = Transform::rotate(30, Vec3(1, 1, 0)) * Transform::scale(1, 2, 0.5f);
+  expect_under_majorants(*random_grid(to_world), Point3(-1, 0, 2), Point3(1, 3, 2.5f), to_world);
 }
 
 // At a voxel's centre the interpolation gives that voxel's density exactly.
@@ -173,8 +184,8 @@ TEST(Media, ParametersAreChecked) {
   EXPECT_NE(error_of("homogeneous", {string_param("preset", "Wholemilk", 2)})
                 .find("medium preset 'Wholemilk' is not available"),
             std::string::npos);
-  EXPECT_NE(error_of("nanovdb", {string_param("filename", "smoke.nvdb")})
-                .find("does not read NanoVDB"),
+  EXPECT_NE(error_of("nanovdb", {string_param("filename", "/nonexistent/smoke.nvdb", 5)})
+                .find("s.pbrt:5:5: error: cannot read NanoVDB file '/nonexistent/smoke.nvdb'"),
             std::string::npos);
   EXPECT_NE(error_of("cloud", {number_param(ParamType::Point3, "p1", {1, -1, 1}, 6)})
                 .find("s.pbrt:6:5: error: the medium's box is empty"),
@@ -203,6 +214,34 @@ TEST(Media, RgbGridAndCloud) {
     EXPECT_NEAR(mp.sigma_s.r, 2 * mp.sigma_a.r, 1e-6f);
   }
   EXPECT_EQ(cloud->at(Point3(0.5f, 0, 0.5f)).sigma_a.r, 1);  // dense at the bottom
+}
+
+// A NanoVDB file written here (a 4 x 3 x 2 block of voxels of size 0.5 from (1, 0, 0)):
+// the medium gives each voxel's density at the voxel's index point, nothing outside, and its
+// 64^3 majorant grid bounds every density.
+TEST(Media, NanoVDBGridFromAFile) {
+  nanovdb::GridBuilder<float> builder(0.0f);
+  auto accessor = builder.getAccessor();
+  auto value = [](int i, int j, int k) { return 0.25f + i + 2.0f * j + 0.5f * k; };
+  for (int k = 0; k < 2; ++k)
+    for (int j = 0; j < 3; ++j)
+      for (int i = 0; i < 4; ++i) accessor.setValue(nanovdb::Coord(i, j, k), value(i, j, k));
+  auto handle = builder.getHandle<>(0.5, nanovdb::Vec3d(1, 0, 0), "density");
+  std::string path = (std::filesystem::temp_directory_path() / "entropic_media_test.nvdb").string();
+  nanovdb::io::writeGrid(path, handle);
+  auto medium = make_medium("nanovdb", {string_param("filename", path),
+                                        rgb_param("sigma_a", {1, 2, 3}), rgb_param("sigma_s", {0, 0, 0})});
+  for (int k = 0; k < 2; ++k)
+    for (int j = 0; j < 3; ++j)
+      for (int i = 0; i < 4; ++i) {
+        MediumProperties mp = medium->at(Point3(1 + 0.5f * i, 0.5f * j, 0.5f * k));
+        EXPECT_NEAR(mp.sigma_a.g, 2 * value(i, j, k), 1e-4f) << i << " " << j << " " << k;
+      }
+  EXPECT_EQ(medium->at(Point3(0.5f, 0.5f, 0.25f)).sigma_a, RGB(0));
+  EXPECT_FALSE(medium->is_emissive());
+  expect_under_majorants(*medium, Point3(1, 0, 0), Point3(2.5f, 1, 0.5f), Transform());
+  EXPECT_NE(error_of("nanovdb", {}).find("needs a \"string filename\""), std::string::npos);
+  std::filesystem::remove(path);
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 #include "media/medium_params.h"
 
+#include "core/color.h"
 #include "lights/emission.h"
 
 namespace entropic {
@@ -29,6 +30,11 @@ float read_g(const ParamDict& params) {
 }
 
 RGB read_medium_Le(const ParamDict& params) { return read_emission(params, "Le", RGB(0)); }
+
+RGB temperature_emission(float t, float offset, float scale) {
+  float kelvin = (t - offset) * scale;
+  return kelvin > 100 ? blackbody_rgb(kelvin) : RGB(0);
+}
 
 std::vector<ParamSpec> concat(std::vector<ParamSpec> specs, const std::vector<ParamSpec>& extra) {
   specs.insert(specs.end(), extra.begin(), extra.end());

@@ -25,6 +25,10 @@ float read_g(const ParamDict& params);  // "g", checked to lie in (-1, 1)
 // given (pbrt-v4's normalisation of emission, lights/emission.h).
 RGB read_medium_Le(const ParamDict& params);
 
+// pbrt-v4's emission of a temperature grid: a blackbody (peak 1) at (t - offset) * scale
+// kelvin, nothing at or below 100 K.
+RGB temperature_emission(float t, float offset, float scale);
+
 // Appends `extra` to `specs`.
 std::vector<ParamSpec> concat(std::vector<ParamSpec> specs, const std::vector<ParamSpec>& extra);
 

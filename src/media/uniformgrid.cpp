@@ -3,7 +3,6 @@
 // scaled by "Lescale" (one value or a grid).
 #include <optional>
 
-#include "core/color.h"
 #include "media/box_medium.h"
 #include "media/medium_params.h"
 #include "media/grid_params.h"
@@ -23,8 +22,7 @@ struct GridEmission {
     float s = Le_scale_grid ? Le_scale_grid->lookup(u) * Le_scale : Le_scale;
     if (!(s > 0)) return RGB(0);
     if (!temperature) return Le * s;
-    float kelvin = (temperature->lookup(u) - temperature_offset) * temperature_scale;
-    return kelvin > 100 ? blackbody_rgb(kelvin) * s : RGB(0);  // pbrt-v4's cut-off
+    return temperature_emission(temperature->lookup(u), temperature_offset, temperature_scale) * s;
   }
 };
 
