@@ -36,10 +36,11 @@ std::string data_path(const std::string& file) {
   return std::string(ENTROPIC_SOURCE_DIR) + "/test/data/pbrt-v4/" + file;
 }
 
-// A scene of test/data/pbrt-v4/ at `spp` samples per pixel.
-Image render(const std::string& scene, int spp) {
+// A scene of test/data/pbrt-v4/ at `spp` samples per pixel, by its own integrator or another.
+Image render(const std::string& scene, int spp, const std::string& integrator = "") {
   SceneDescription d = read_scene_file(data_path(scene + ".pbrt"));
   d.sampler.params.set_int("pixelsamples", spp);
+  if (!integrator.empty()) d.integrator.name = integrator;
   return render_description(d);
 }
 
@@ -92,9 +93,11 @@ double dispersion(const Image& ours, const Image& pbrt, int block, Region exclud
   return means2 / mean_variances;
 }
 
-void expect_matches_pbrt(const std::string& scene, int spp, int block, Region excluded = {}) {
+void expect_matches_pbrt(const std::string& scene, int spp, int block, Region excluded = {},
+                         const std::string& integrator = "") {
+  SCOPED_TRACE(scene + (integrator.empty() ? "" : " with " + integrator));
   Image pbrt = read_image(data_path(scene + ".exr"));
-  Image ours = render(scene, spp);
+  Image ours = render(scene, spp, integrator);
   for (int c = 0; c < 3; ++c) {
     MeanDifference m = mean_difference(ours, pbrt, c);
     EXPECT_LE(m.standard_error, 0.0025) << "channel " << c;
@@ -123,6 +126,16 @@ TEST(PbrtV4, LightsOfVeryDifferentSizesAndPowers) { expect_matches_pbrt("multili
 // the conductors' colours by about 1% (Fresnel per channel here, per wavelength in pbrt-v4):
 // below the noise.
 TEST(PbrtV4, GreyMaterials) { expect_matches_pbrt("materials", 64, 16, {96, 128, 32, 64}); }
+
+// volpath on the same scenes (they have no media; pbrt-v4's volpath and path render them
+// alike): the same bounds, though volpath weighs light and BSDF samples by the balance
+// heuristic where path uses the power heuristic.
+TEST(PbrtV4, VolPathMatchesOnScenesWithoutMedia) {
+  expect_matches_pbrt("interface", 32, 16, {}, "volpath");
+  expect_matches_pbrt("furnace", 256, 8, {}, "volpath");
+  expect_matches_pbrt("multilight", 32, 16, {}, "volpath");
+  expect_matches_pbrt("materials", 64, 16, {96, 128, 32, 64}, "volpath");
+}
 
 // The Cornell box's saturated walls: pbrt-v4 turns each RGB reflectance and the light's RGB into
 // smooth spectra and multiplies those, which is not the product of the RGB values, the less so
