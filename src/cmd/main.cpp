@@ -1,9 +1,11 @@
-// The entropic command line: render (also the default), diff, --list-plugins.
+// The entropic command line: render (also the default), diff, convert, regress, complexity,
+// --list-plugins.
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
 #include <cstring>
 
+#include "cmd/complexity_command.h"
 #include "cmd/convert_command.h"
 #include "cmd/diff_command.h"
 #include "cmd/list_plugins.h"
@@ -17,18 +19,20 @@ int main(int argc, char** argv) {
   app.require_subcommand(0, 1);
   bool list_plugins = false;
   app.add_flag("--list-plugins", list_plugins, "list every plugin and its parameters");
-  std::function<int()> run_render, run_diff, run_convert, run_regress;
+  std::function<int()> run_render, run_diff, run_convert, run_regress, run_complexity;
   add_render_command(app, run_render);
   add_diff_command(app, run_diff);
   add_convert_command(app, run_convert);
   add_regress_command(app, run_regress);
+  add_complexity_command(app, run_complexity);
 
   // `entropic SCENE ...` means `entropic render SCENE ...`.
   std::vector<char*> args(argv, argv + argc);
   static char render_word[] = "render";
   if (argc > 1 && argv[1][0] != '-' && std::strcmp(argv[1], "render") != 0 &&
       std::strcmp(argv[1], "diff") != 0 &&
-      std::strcmp(argv[1], "convert") != 0 && std::strcmp(argv[1], "regress") != 0)
+      std::strcmp(argv[1], "convert") != 0 && std::strcmp(argv[1], "regress") != 0 &&
+      std::strcmp(argv[1], "complexity") != 0)
     args.insert(args.begin() + 1, render_word);
 
   try {
@@ -50,6 +54,7 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("diff")) return run_diff();
     if (app.got_subcommand("convert")) return run_convert();
     if (app.got_subcommand("regress")) return run_regress();
+    if (app.got_subcommand("complexity")) return run_complexity();
     fmt::print(stderr, "{}", app.help());
     return 1;
   } catch (const SceneError& e) {

@@ -58,4 +58,18 @@ void write_text_file(const std::string& path, const std::string& text) {
   throw std::runtime_error(fmt::format("cannot write '{}': {}", path, reason));
 }
 
+void check_folder_writable(const std::string& path) {
+  std::filesystem::path folder = std::filesystem::path(path).parent_path();
+  if (folder.empty()) folder = ".";
+  std::error_code ec;
+  std::string reason;
+  if (!std::filesystem::is_directory(folder, ec))
+    reason = fmt::format("the folder '{}' does not exist", folder.string());
+  else if (access(folder.c_str(), W_OK) != 0)
+    reason = fmt::format("the folder '{}' is not writable", folder.string());
+  else
+    return;
+  throw std::runtime_error(fmt::format("cannot write '{}': {}", path, reason));
+}
+
 }  // namespace entropic

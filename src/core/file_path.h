@@ -30,4 +30,8 @@ std::string temporary_path(const std::string& path);
 // no partial file. Throws std::runtime_error ("cannot write '<path>': reason").
 void write_text_file(const std::string& path, const std::string& text);
 
+// Throws std::runtime_error ("cannot write '<path>': the folder ... does not exist / is not
+// writable") before long work whose result goes to `path`.
+void check_folder_writable(const std::string& path);
+
 }  // namespace entropic

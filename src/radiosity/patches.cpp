@@ -69,6 +69,8 @@ struct SurfaceResponse {
 // and warns once per material about what radiosity approximates.
 class ResponseReader {
  public:
+  explicit ResponseReader(bool warn) : warn_(warn) {}
+
   // Whether radiosity can mesh the material (it has a BSDF: not "interface").
   static bool meshable(const Material* material) { return material && material->has_bsdf(); }
 
@@ -92,7 +94,7 @@ class ResponseReader {
     r.rho_back *= inv;
     r.e_front *= inv;
     r.e_back *= inv;
-    check_material(primitive, points.front(), front);
+    if (warn_) check_material(primitive, points.front(), front);
     return r;
   }
 
@@ -142,6 +144,7 @@ class ResponseReader {
     return s.empty() ? "no lobe" : s;
   }
 
+  bool warn_;
   ScratchBuffer scratch_;
   std::set<const Material*> warned_;  // one warning per material
 };
@@ -232,8 +235,9 @@ std::array<float, 2> Patch::coordinates(const Point3& p) const {
   return {a, b};
 }
 
-PatchScene::PatchScene(const Scene& scene, const PatchOptions& options) {
-  ResponseReader reader;
+PatchScene::PatchScene(const Scene& scene, const PatchOptions& options)
+    : all_two_sided_(options.all_two_sided) {
+  ResponseReader reader(options.material_warnings);
   float scale = std::max(1e-6f, length(scene.bounds().max - scene.bounds().min));
   for (const PlacedPrimitive& placed : scene.geometry->placed_primitives()) {
     if (placed.primitive->geometry->primitive_count() == 0) continue;
@@ -350,6 +354,7 @@ PatchScene::~PatchScene() = default;
 
 void PatchScene::add_polygon(const std::array<Point3, 4>& corners, int count,
                              const SurfaceResponse& response, bool one_sided) {
+  one_sided = one_sided && !all_two_sided_;
   float area = polygon_area(corners, count);
   if (!(area > 0)) {
     ++stats_.zero_area;
@@ -422,6 +427,19 @@ std::optional<PatchHit> PatchScene::intersect(const Ray& ray) const {
     patch = patches_[patch].twin;
   }
   return PatchHit{patch, si->p, si->t};
+}
+
+void PatchScene::intersect_packet(std::span<const PacketRay> rays,
+                                  std::span<PatchHit> hits) const {
+  std::array<PacketHit, EmbreeScene::kPacketSize> found;
+  geometry_->intersect_packet(rays, found);
+  for (size_t i = 0; i < rays.size(); ++i) {
+    hits[i] = PatchHit{};
+    if (found[i].geometry < 0) continue;
+    int patch = patch_of_triangle_[found[i].geometry][found[i].primitive];
+    if (dot(rays[i].d, patches_[patch].normal) > 0) patch = patches_[patch].twin;
+    hits[i] = PatchHit{patch, rays[i].o + rays[i].d * found[i].t, found[i].t};
+  }
 }
 
 bool PatchScene::occluded(const Point3& a, const Normal3& na, const Point3& b,

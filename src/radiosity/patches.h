@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <span>
 #include <vector>
 
 #include "core/interaction.h"
@@ -49,6 +50,11 @@ float triangle_area(const Point3& a, const Point3& b, const Point3& c);
 
 struct PatchOptions {
   int divisions = 8;  // analytic shapes (spheres, disks, ...) become divisions^2 cells
+  // Every polygon two patches, one-sided surfaces too (scene complexity: a global line
+  // crosses every surface, and the side it leaves from is a segment's end).
+  bool all_two_sided = false;
+  // Warnings about materials radiosity approximates (not for purely geometric uses).
+  bool material_warnings = true;
 };
 
 // What meshing the scene met; counted, never fatal.
@@ -84,6 +90,9 @@ class PatchScene {
 
   // The first patch side the ray reaches (the backs of one-sided polygons are invisible).
   std::optional<PatchHit> intersect(const Ray& ray) const;
+  // The same for up to EmbreeScene::kPacketSize rays traced together, each from its tnear:
+  // hits[i].patch is -1 where ray i meets nothing.
+  void intersect_packet(std::span<const PacketRay> rays, std::span<PatchHit> hits) const;
   // Whether the open segment from a to b is blocked, both points lying on patches.
   bool occluded(const Point3& a, const Normal3& na, const Point3& b, const Normal3& nb) const;
   // Whether anything blocks the ray before its tmax.
@@ -99,6 +108,7 @@ class PatchScene {
 
   std::vector<Patch> patches_;
   std::vector<bool> one_sided_;  // per front patch (polygon)
+  bool all_two_sided_ = false;
   // Per Embree triangle of the two meshes (two-sided, one-sided): the front patch it covers.
   std::array<std::vector<int>, 2> patch_of_triangle_;
   std::array<std::vector<Point3>, 2> positions_;

@@ -370,6 +370,43 @@ bool EmbreeScene::occluded(const Ray& ray) const {
   return r.tfar < 0;  // Embree sets tfar to -inf on a hit
 }
 
+void EmbreeScene::intersect_packet(std::span<const PacketRay> rays,
+                                   std::span<PacketHit> hits) const {
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  alignas(64) RTCRayHit16 rh;
+  alignas(64) int valid[kPacketSize];
+  for (int i = 0; i < kPacketSize; ++i) {
+    bool used = i < int(rays.size());
+    valid[i] = used ? -1 : 0;
+    const PacketRay r = used ? rays[i] : PacketRay{};
+    rh.ray.org_x[i] = r.o.x;
+    rh.ray.org_y[i] = r.o.y;
+    rh.ray.org_z[i] = r.o.z;
+    rh.ray.dir_x[i] = r.d.x;
+    rh.ray.dir_y[i] = r.d.y;
+    rh.ray.dir_z[i] = r.d.z;
+    rh.ray.tnear[i] = r.tnear;
+    rh.ray.tfar[i] = r.tfar;
+    rh.ray.time[i] = 0;
+    rh.ray.mask[i] = ~0u;
+    rh.ray.id[i] = unsigned(i);
+    rh.ray.flags[i] = 0;
+    rh.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;
+    rh.hit.instID[0][i] = RTC_INVALID_GEOMETRY_ID;
+  }
+  rtcIntersect16(valid, impl_->world, &context, &rh);
+  for (size_t i = 0; i < rays.size(); ++i) {
+    PacketHit& h = hits[i];
+    h = PacketHit{};
+    if (rh.hit.geomID[i] == RTC_INVALID_GEOMETRY_ID) continue;
+    bool instanced = rh.hit.instID[0][i] != RTC_INVALID_GEOMETRY_ID;
+    h.t = rh.ray.tfar[i];
+    h.geometry = int(instanced ? rh.hit.instID[0][i] : rh.hit.geomID[i]);
+    h.primitive = int(rh.hit.primID[i]);
+  }
+}
+
 Bounds3 EmbreeScene::bounds() const { return impl_->bounds; }
 
 std::vector<PlacedPrimitive> EmbreeScene::placed_primitives() const {

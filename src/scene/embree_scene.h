@@ -6,6 +6,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -29,6 +30,19 @@ struct Primitive {
   // intersect() still reports them (the integrator continues the ray through).
   bool blocks_shadow_rays = true;
   FileLoc loc = {};  // the Shape directive, for messages about the primitive after the build
+};
+
+// A ray of a packet query and what it met: the closest hit with t in [tnear, tfar], named
+// by its world geometry (a world primitive index, or world count + placement index for a
+// hit inside an instance) and primitive; geometry -1 for none.
+struct PacketRay {
+  Point3 o;
+  Vec3 d;
+  float tnear = 0, tfar = kInfinity;
+};
+struct PacketHit {
+  float t = 0;
+  int geometry = -1, primitive = -1;
 };
 
 // A primitive with where it sits: instanced ones are in instance space.
@@ -57,6 +71,10 @@ class EmbreeScene {
   std::optional<SurfaceInteraction> intersect(const Ray& ray) const;
   // True if a primitive that blocks shadow rays lies on the segment t in (0, ray.tmax).
   bool occluded(const Ray& ray) const;
+  // Up to kPacketSize rays traced together (Embree's rtcIntersect16), for many independent
+  // queries that need only which primitive each ray meets (global lines).
+  static constexpr int kPacketSize = 16;
+  void intersect_packet(std::span<const PacketRay> rays, std::span<PacketHit> hits) const;
   Bounds3 bounds() const;
   // Every primitive of the scene, world primitives first, then each instance placement's.
   std::vector<PlacedPrimitive> placed_primitives() const;

@@ -1,0 +1,152 @@
+#include "cmd/complexity_command.h"
+
+#include <fmt/format.h>
+#include <tbb/global_control.h>
+
+#include <chrono>
+#include <cmath>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "builder/build.h"
+#include "cmd/import_options.h"
+#include "complexity/cells.h"
+#include "complexity/complexity_json.h"
+#include "complexity/scene_complexity.h"
+#include "core/error.h"
+#include "core/file_path.h"
+#include "core/progress.h"
+#include "parser/scene_builder.h"
+#include "radiosity/patches.h"
+
+namespace entropic {
+
+namespace {
+
+// The measures assume a closed scene; above this share of escaping line ends (0.1%) a warning
+// says they describe something else, and --strict refuses.
+constexpr double kEscapeBound = 1e-3;
+
+struct ComplexityArgs {
+  std::string scene, json_file;
+  uint64_t lines = 1'000'000;
+  int subdivide = 0, divisions = 8;
+  uint64_t seed = 0;
+  bool strict = false, quiet = false;
+  std::optional<int> nthreads;
+  ImportOptions import;
+};
+
+std::string rate(double per_second) {
+  if (per_second >= 1e6) return fmt::format("{:.2f} M", per_second / 1e6);
+  if (per_second >= 1e3) return fmt::format("{:.1f} k", per_second / 1e3);
+  return fmt::format("{:.0f} ", per_second);
+}
+
+void print_measures(const ComplexityArgs& args, const SceneComplexity& s) {
+  const ChannelMeasures& m = s.channel;
+  fmt::print("scene              {}\n", args.scene);
+  fmt::print("cells              {} ({}), A_T = {:.6g}\n", s.cells,
+             args.subdivide == 0 ? std::string("the scene's patches")
+                                 : fmt::format("patches split {} times into four", args.subdivide),
+             s.area);
+  fmt::print("lines              {} global lines, {} met the scene, {} segments\n", s.lines,
+             s.lines_hit, s.segments);
+  fmt::print("HP   (eq. 2.85)    {:.4f} bits  positional entropy\n", m.HP);
+  fmt::print("HS   (eq. 2.87)    {:.4f} bits  scene entropy\n", m.HS);
+  fmt::print("HJ   (eq. 2.88)    {:.4f} bits  joint entropy\n", m.HJ);
+  fmt::print("IS   (eq. 2.89)    {:.4f} bits  discrete mutual information\n", m.IS);
+  fmt::print("IcS  (eq. 2.91)    {:.4f} bits  continuous mutual information\n", s.ic_s);
+  fmt::print("delta = IcS - IS   {:.4f} bits  discretisation error (eq. 2.92)\n",
+             s.discretisation_error);
+  if (std::isnan(s.relative_accuracy))
+    fmt::print("IS / IcS           n/a (IcS = 0)\n");
+  else
+    fmt::print("IS / IcS           {:.4f}  relative discretisation accuracy\n", s.relative_accuracy);
+  fmt::print("escaped line ends  {:.4f}%\n", 100 * s.escaped_share);
+}
+
+int run_complexity(const ComplexityArgs& args) {
+  std::unique_ptr<tbb::global_control> threads;
+  if (args.nthreads) {
+    if (*args.nthreads < 1) throw_error(FileLoc{}, "--nthreads must be at least 1");
+    threads = std::make_unique<tbb::global_control>(
+        tbb::global_control::max_allowed_parallelism, size_t(*args.nthreads));
+  }
+  if (args.lines < 1) throw_error(FileLoc{}, "--lines must be at least 1");
+  if (args.subdivide < 0 || args.subdivide > kMaxSubdivisionLevels)
+    throw_error(FileLoc{}, "--subdivide must be in 0..{}, got {}", kMaxSubdivisionLevels,
+                args.subdivide);
+  if (args.divisions < 1) throw_error(FileLoc{}, "--divisions must be at least 1");
+  if (!args.json_file.empty()) check_folder_writable(args.json_file);
+
+  FileLoc scene_loc{source_file(args.scene)};
+  BuiltScene built = build_scene(read_scene_file(args.scene, args.import));
+  PatchOptions patch_options;
+  patch_options.divisions = args.divisions;
+  patch_options.all_two_sided = true;
+  patch_options.material_warnings = false;  // the measures are purely geometric
+  PatchScene patches(built.scene, patch_options);
+  if (patches.patches().empty())
+    throw_error(scene_loc, "the scene has no surfaces: scene complexity needs geometry");
+  ElementTree cells = uniform_cells(patches.patches(), args.subdivide);
+
+  auto t0 = std::chrono::steady_clock::now();
+  ProgressReporter progress((long long)args.lines, "global lines", args.quiet);
+  GlobalLineCounts counts = cast_global_lines(patches, cells, {args.lines, args.seed}, &progress);
+  progress.done();
+  double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+  SceneComplexity s;
+  try {
+    s = scene_complexity(cells, counts);
+  } catch (const std::runtime_error& e) {
+    throw_error(scene_loc, "{}", e.what());
+  }
+  if (s.escaped_share > kEscapeBound) {
+    std::string why = fmt::format(
+        "{:.3f}% of the line ends on the scene's surfaces escape (bound {:g}%): the scene is "
+        "not closed, and the measures assume it is",
+        100 * s.escaped_share, 100 * kEscapeBound);
+    if (args.strict) throw_error(scene_loc, "{} (--strict)", why);
+    warning(scene_loc, why);
+  }
+  print_measures(args, s);
+  if (!args.json_file.empty()) write_text_file(args.json_file, complexity_json(s));
+  fmt::print(stderr, "entropic complexity: {} lines, {} segments, {} cells in {:.2f} s: {}lines/s, {}segments/s{}\n",
+             s.lines, s.segments, s.cells, seconds, rate(double(s.lines) / seconds),
+             rate(double(s.segments) / seconds),
+             args.json_file.empty() ? "" : " -> " + args.json_file);
+  return 0;
+}
+
+}  // namespace
+
+CLI::App* add_complexity_command(CLI::App& app, std::function<int()>& run) {
+  auto args = std::make_shared<ComplexityArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "complexity",
+      "Scene complexity from global lines (thesis §2.6): HP, HS, HJ, IS over the scene's "
+      "patches, the continuous mutual information IcS and the discretisation error");
+  cmd->add_option("scene", args->scene, "scene file (.pbrt or .mgf)")->required();
+  cmd->add_option("--lines", args->lines, "number of global lines")->capture_default_str();
+  cmd->add_option("--subdivide", args->subdivide,
+                  "split every patch N times into four (4^N cells a patch)")
+      ->capture_default_str();
+  cmd->add_option("--divisions", args->divisions,
+                  "curved shapes (spheres, disks, ...) become N x N patches")
+      ->capture_default_str();
+  cmd->add_option("--seed", args->seed, "seed of the global lines")->capture_default_str();
+  cmd->add_option("--json", args->json_file, "also write the measures to this JSON file");
+  cmd->add_flag("--strict", args->strict,
+                "refuse a scene that is not closed (more than 0.1% of line ends escape)");
+  cmd->add_option("--nthreads", args->nthreads,
+                  "number of threads (default: all cores); results are the same for any");
+  cmd->add_flag("--quiet", args->quiet, "no progress output");
+  add_import_options(cmd, args->import);
+  run = [args] { return run_complexity(*args); };
+  return cmd;
+}
+
+}  // namespace entropic

@@ -1,0 +1,203 @@
+#include "complexity/global_lines.h"
+
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+#include "core/progress.h"
+#include "core/rng.h"
+#include "core/sampling.h"
+
+namespace entropic {
+
+namespace {
+
+// Lines per chunk: each chunk draws from its own generator, seeded by (seed, chunk index).
+constexpr uint64_t kChunkLines = 4096;
+constexpr int kPacket = EmbreeScene::kPacketSize;
+
+struct Segment {
+  uint64_t key;  // (i << 32) | j with i <= j
+  double log2_kernel;
+};
+
+struct ChunkResult {
+  std::vector<CellPair> pairs;  // sorted by (i, j)
+  std::vector<int> escapes;     // one cell per escaping line end
+  uint64_t lines_hit = 0, segments = 0, grazing = 0;
+};
+
+// Adds n segments of log2-kernel sum `sum` between cells i <= j to `pairs`, whose last
+// entry is merged with when it is the same pair (input sorted by pair).
+void add_sorted(std::vector<CellPair>& pairs, int i, int j, uint64_t n, double sum) {
+  if (pairs.empty() || pairs.back().i != i || pairs.back().j != j)
+    pairs.push_back(CellPair{i, j, 0, 0});
+  pairs.back().segments += n;
+  pairs.back().sum_log2_kernel += sum;
+}
+
+// Where a line is along its way through the scene.
+struct Lane {
+  PacketRay ray;
+  bool hit_before = false;
+  // The side the line leaves its last hit from (a cell, -1 if that side does not exist), with
+  // the hit's distance along the line and that side's normal.
+  int leaving_cell = -1;
+  float leaving_t = 0;
+  Normal3 leaving_normal;
+};
+
+class LineCaster {
+ public:
+  LineCaster(const PatchScene& scene, const ElementTree& cells, const Bounds3& bounds)
+      : scene_(scene), cells_(cells) {
+    centre_ = (bounds.min + bounds.max) * 0.5f;
+    // A little larger than the box's circumsphere, so that no surface touches the sphere.
+    radius_ = std::max(1e-6f, 0.5f * length(bounds.max - bounds.min)) * 1.01f;
+    // Beyond a hit, the next one is looked for from here on: surfaces closer together than
+    // this along a line count as one (shared edges, where two triangles report one crossing).
+    step_ = 1e-5f * radius_;
+  }
+  float radius() const { return radius_; }
+
+  ChunkResult run(uint64_t seed, uint64_t chunk, uint64_t lines) const {
+    PCG32 rng(hash_values({seed, chunk}), 0x2d5b0a6bd1f3c9e7ULL);
+    ChunkResult result;
+    std::vector<Segment> segments;
+    for (uint64_t first = 0; first < lines; first += kPacket) {
+      int count = int(std::min<uint64_t>(kPacket, lines - first));
+      std::array<Lane, kPacket> lanes;
+      for (int k = 0; k < count; ++k) lanes[k].ray = random_chord(rng);
+      trace(lanes, count, &segments, &result);
+    }
+    std::stable_sort(segments.begin(), segments.end(),
+                     [](const Segment& a, const Segment& b) { return a.key < b.key; });
+    for (const Segment& s : segments)
+      add_sorted(result.pairs, int(s.key >> 32), int(s.key & 0xffffffffu), 1, s.log2_kernel);
+    return result;
+  }
+
+ private:
+  // A uniformly distributed line meeting the sphere: a uniform direction and a uniform point
+  // of the disk through the centre across it (the invariant measure of lines), started
+  // outside the sphere.
+  PacketRay random_chord(PCG32& rng) const {
+    float u0 = rng.uniform(), u1 = rng.uniform(), u2 = rng.uniform(), u3 = rng.uniform();
+    Vec3 d = sample_uniform_sphere({u0, u1});
+    Vec3 s, t;
+    coordinate_system(d, &s, &t);
+    float r = radius_ * std::sqrt(u2), phi = 2 * kPi * u3;
+    Point3 o = centre_ + s * (r * std::cos(phi)) + t * (r * std::sin(phi)) - d * radius_;
+    return PacketRay{o, d, 0, 2 * radius_};
+  }
+
+  int cell_at(int patch, const Point3& p) const {
+    if (cells_[patch].is_leaf()) return patch;
+    auto [a, b] = scene_.patches()[patch].coordinates(p);
+    return cells_.leaf_at(patch, &a, &b);
+  }
+
+  // Follows `count` lanes until each has left the scene.
+  void trace(std::array<Lane, kPacket>& lanes, int count, std::vector<Segment>* segments,
+             ChunkResult* result) const {
+    std::array<int, kPacket> active;
+    for (int k = 0; k < count; ++k) active[k] = k;
+    int remaining = count;
+    std::array<PacketRay, kPacket> rays;
+    std::array<PatchHit, kPacket> hits;
+    while (remaining > 0) {
+      for (int k = 0; k < remaining; ++k) rays[k] = lanes[active[k]].ray;
+      scene_.intersect_packet(std::span(rays.data(), size_t(remaining)),
+                              std::span(hits.data(), size_t(remaining)));
+      int still = 0;
+      for (int k = 0; k < remaining; ++k) {
+        Lane& lane = lanes[active[k]];
+        if (hits[k].patch < 0) {
+          // The half-line after the last hit leaves the scene.
+          if (lane.hit_before && lane.leaving_cell >= 0) result->escapes.push_back(lane.leaving_cell);
+          continue;
+        }
+        arrive(lane, hits[k], segments, result);
+        active[still++] = active[k];
+      }
+      remaining = still;
+    }
+  }
+
+  void arrive(Lane& lane, const PatchHit& hit, std::vector<Segment>* segments,
+              ChunkResult* result) const {
+    const std::vector<Patch>& patches = scene_.patches();
+    const Patch& arrival = patches[hit.patch];  // the side facing where the line came from
+    int arrival_cell = cell_at(hit.patch, hit.p);
+    if (!lane.hit_before) {
+      ++result->lines_hit;
+      result->escapes.push_back(arrival_cell);  // the half-line before the first hit
+    } else if (lane.leaving_cell >= 0) {
+      float cx = std::abs(dot(lane.ray.d, lane.leaving_normal));
+      float cy = std::abs(dot(lane.ray.d, arrival.normal));
+      if (cx < kMinCosine || cy < kMinCosine) ++result->grazing;
+      cx = std::max(cx, kMinCosine);
+      cy = std::max(cy, kMinCosine);
+      double r = std::max(double(hit.t) - lane.leaving_t, double(step_));
+      // Eq. 2.23: F(x <-> y) = cos(theta_x) cos(theta_y) / (pi r^2), V = 1 along a segment.
+      double kernel = double(cx) * cy / (kPi * r * r);
+      int i = std::min(lane.leaving_cell, arrival_cell), j = std::max(lane.leaving_cell, arrival_cell);
+      segments->push_back({(uint64_t(i) << 32) | uint64_t(j), std::log2(kernel)});
+      ++result->segments;
+    }
+    lane.hit_before = true;
+    int leaving = arrival.twin;  // the other side of the same polygon
+    lane.leaving_cell = leaving >= 0 ? cell_at(leaving, hit.p) : -1;
+    lane.leaving_t = hit.t;
+    lane.leaving_normal = leaving >= 0 ? patches[leaving].normal : Normal3();
+    lane.ray.tnear = hit.t + step_;
+  }
+
+  const PatchScene& scene_;
+  const ElementTree& cells_;
+  Point3 centre_;
+  float radius_ = 1, step_ = 0;
+};
+
+}  // namespace
+
+GlobalLineCounts cast_global_lines(const PatchScene& scene, const ElementTree& cells,
+                                   const GlobalLineOptions& options, ProgressReporter* progress) {
+  LineCaster caster(scene, cells, scene.bounds());
+  uint64_t chunks = (options.lines + kChunkLines - 1) / kChunkLines;
+  std::vector<ChunkResult> results(chunks);
+  tbb::parallel_for(uint64_t(0), chunks, [&](uint64_t c) {
+    uint64_t lines = std::min(kChunkLines, options.lines - c * kChunkLines);
+    results[c] = caster.run(options.seed, c, lines);
+    if (progress) progress->update((long long)lines);
+  });
+
+  GlobalLineCounts counts;
+  counts.lines = options.lines;
+  counts.bounding_radius = caster.radius();
+  counts.segment_ends.assign(cells.size(), 0);
+  counts.escapes.assign(cells.size(), 0);
+  std::vector<CellPair> all;
+  for (const ChunkResult& r : results) {
+    counts.lines_hit += r.lines_hit;
+    counts.segments += r.segments;
+    counts.grazing += r.grazing;
+    for (int cell : r.escapes) ++counts.escapes[cell];
+    all.insert(all.end(), r.pairs.begin(), r.pairs.end());
+  }
+  results.clear();
+  // Equal pairs keep chunk order, so each pair's sum is added in a fixed order.
+  std::stable_sort(all.begin(), all.end(), [](const CellPair& a, const CellPair& b) {
+    return a.i != b.i ? a.i < b.i : a.j < b.j;
+  });
+  for (const CellPair& p : all) add_sorted(counts.pairs, p.i, p.j, p.segments, p.sum_log2_kernel);
+  for (const CellPair& p : counts.pairs) {
+    counts.segment_ends[p.i] += p.segments;
+    counts.segment_ends[p.j] += p.segments;
+  }
+  return counts;
+}
+
+}  // namespace entropic

@@ -1,0 +1,57 @@
+#include "complexity/scene_complexity.h"
+
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace entropic {
+
+std::vector<JointEntry> segment_joint(const GlobalLineCounts& counts) {
+  std::vector<JointEntry> joint;
+  joint.reserve(2 * counts.pairs.size());
+  double oriented = 2.0 * double(counts.segments);
+  for (const CellPair& p : counts.pairs) {
+    double share = double(p.segments) / oriented;
+    if (p.i == p.j) {
+      joint.push_back({p.i, p.i, 2 * share});
+    } else {
+      joint.push_back({p.i, p.j, share});
+      joint.push_back({p.j, p.i, share});
+    }
+  }
+  return joint;
+}
+
+SceneComplexity scene_complexity(const ElementTree& cells, const GlobalLineCounts& counts) {
+  if (counts.lines_hit == 0) throw std::runtime_error("the scene has no surface a line can meet");
+  if (counts.segments == 0)
+    throw std::runtime_error(
+        "no line crosses two surfaces: the scene encloses nothing the measures could describe");
+  SceneComplexity s;
+  s.lines = counts.lines;
+  s.lines_hit = counts.lines_hit;
+  s.segments = counts.segments;
+  s.grazing = counts.grazing;
+  std::vector<JointEntry> joint = segment_joint(counts);
+  s.channel = channel_measures(joint, int(cells.size()));
+
+  uint64_t ends = 0, escapes = 0;
+  for (size_t c = 0; c < cells.size(); ++c) {
+    if (counts.segment_ends[c] == 0) continue;
+    ++s.cells;
+    s.area += cells[int(c)].area;
+    ends += counts.segment_ends[c];
+    escapes += counts.escapes[c];
+  }
+  s.escaped_share = double(escapes) / double(escapes + ends);
+
+  // Eq. 2.91: the unweighted mean of log2(A_T F(x <-> y)) over the segments.
+  double sum_log2_kernel = 0;
+  for (const CellPair& p : counts.pairs) sum_log2_kernel += p.sum_log2_kernel;
+  s.ic_s = std::log2(s.area) + sum_log2_kernel / double(counts.segments);
+  s.discretisation_error = s.ic_s - s.channel.IS;
+  s.relative_accuracy = s.ic_s != 0 ? s.channel.IS / s.ic_s : std::numeric_limits<double>::quiet_NaN();
+  return s;
+}
+
+}  // namespace entropic
