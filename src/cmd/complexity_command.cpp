@@ -57,6 +57,8 @@ void print_measures(const ComplexityArgs& args, const SceneComplexity& s) {
   fmt::print("HS   (eq. 2.87)    {:.4f} bits  scene entropy\n", m.HS);
   fmt::print("HJ   (eq. 2.88)    {:.4f} bits  joint entropy\n", m.HJ);
   fmt::print("IS   (eq. 2.89)    {:.4f} bits  discrete mutual information\n", m.IS);
+  fmt::print("     sampling bias {:.4f} bits  of IS, from the number of lines (Miller-Madow)\n",
+             s.is_sampling_bias);
   fmt::print("IcS  (eq. 2.91)    {:.4f} bits  continuous mutual information\n", s.ic_s);
   fmt::print("delta = IcS - IS   {:.4f} bits  discretisation error (eq. 2.92)\n",
              s.discretisation_error);
@@ -112,6 +114,11 @@ int run_complexity(const ComplexityArgs& args) {
     if (args.strict) throw_error(scene_loc, "{} (--strict)", why);
     warning(scene_loc, why);
   }
+  // The bias is first-order: beyond a tenth of IS it is no longer a small correction.
+  if (s.is_sampling_bias > 0.1 * std::max(s.channel.IS, 1e-3))
+    warning(scene_loc, fmt::format("IS is biased upwards by about {:.3g} bits: {} cells need more "
+                                   "than {} lines (raise --lines or lower --subdivide)",
+                                   s.is_sampling_bias, s.cells, s.lines));
   print_measures(args, s);
   if (!args.json_file.empty()) write_text_file(args.json_file, complexity_json(s));
   fmt::print(stderr, "entropic complexity: {} lines, {} segments, {} cells in {:.2f} s: {}lines/s, {}segments/s{}\n",

@@ -13,6 +13,7 @@ std::string complexity_json(const SceneComplexity& s) {
   j["IcS"] = s.ic_s;
   j["discretisation_error"] = s.discretisation_error;
   j["relative_accuracy"] = s.relative_accuracy;  // NaN is written as null
+  j["IS_sampling_bias"] = s.is_sampling_bias;
   j["cells"] = s.cells;
   j["area"] = s.area;
   j["lines"] = s.lines;

@@ -45,6 +45,9 @@ SceneComplexity scene_complexity(const ElementTree& cells, const GlobalLineCount
   }
   s.escaped_share = double(escapes) / double(escapes + ends);
 
+  s.is_sampling_bias = (double(joint.size()) - 2.0 * s.cells + 1) /
+                       (2.0 * double(counts.segments) * std::log(2.0));
+
   // Eq. 2.91: the unweighted mean of log2(A_T F(x <-> y)) over the segments.
   double sum_log2_kernel = 0;
   for (const CellPair& p : counts.pairs) sum_log2_kernel += p.sum_log2_kernel;

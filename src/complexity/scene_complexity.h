@@ -15,6 +15,11 @@ struct SceneComplexity {
   double ic_s = 0;                  // eq. 2.91, bits
   double discretisation_error = 0;  // delta = Ic_S - IS (eq. 2.92)
   double relative_accuracy = 0;     // IS / Ic_S (NaN when Ic_S = 0)
+  // The upward bias of IS estimated from finitely many segments, by Miller and Madow's
+  // first-order term (K - R - C + 1) / (2 N ln 2) for K joint cells seen, R = C cells and N
+  // segments (each segment's two orientations are one sample): when it is not small against
+  // IS, the cells are too many for the lines.
+  double is_sampling_bias = 0;
   // The cells segments reach: the scene's inner surfaces. The sides of surfaces that only
   // face outwards (the outside of a closed room) get no segment and are not part of it.
   int cells = 0;

@@ -1,0 +1,82 @@
+// `entropic complexity` as a user runs it: the measures, the JSON file, and refusals.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <fstream>
+
+#include "cli_helpers.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using entropic::test::Cli;
+using entropic::test::Result;
+using entropic::test::run;
+
+// The inside of the unit cube: six faces, twelve triangles.
+const char* kCube = R"(WorldBegin
+Shape "trianglemesh" "point3 P" [0 0 0 1 0 0 1 1 0 0 1 0  0 0 1 1 0 1 1 1 1 0 1 1]
+  "integer indices" [0 1 2 0 2 3  4 6 5 4 7 6  0 4 5 0 5 1  3 2 6 3 6 7  0 3 7 0 7 4  1 5 6 1 6 2]
+)";
+
+TEST_F(Cli, ComplexityOfTheCubeGoesToStdoutAndJson) {
+  std::string scene = write("cube.pbrt", kCube), json = (dir_ / "m.json").string();
+  Result r = run("complexity " + scene + " --lines 200000 --seed 3 --json " + json);
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("cells              6 (the scene's patches), A_T = 6"), std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("entropic complexity: 200000 lines"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("segments/s"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("warning"), std::string::npos) << r.output;  // closed
+  nlohmann::json j = nlohmann::json::parse(std::ifstream(json));
+  EXPECT_NEAR(j["HP"].get<double>(), std::log2(6.0), 1e-3);
+  EXPECT_NEAR(j["IS"].get<double>(), 0.2630, 2e-3);  // channel_test's hand value
+  EXPECT_NEAR(j["HJ"].get<double>(), j["HP"].get<double>() + j["HS"].get<double>(), 1e-9);
+  EXPECT_EQ(j["lines"].get<int>(), 200000);
+  for (const auto& entry : fs::directory_iterator(dir_))  // no temporary left behind
+    EXPECT_EQ(entry.path().string().find(".tmp-"), std::string::npos) << entry.path();
+
+  // The numbers do not depend on the thread count.
+  std::string one = (dir_ / "one.json").string();
+  r = run("complexity " + scene + " --quiet --lines 200000 --seed 3 --nthreads 1 --json " + one);
+  ASSERT_EQ(r.status, 0) << r.output;
+  std::ifstream a(json), b(one);
+  EXPECT_EQ(std::string(std::istreambuf_iterator<char>(a), {}),
+            std::string(std::istreambuf_iterator<char>(b), {}));
+}
+
+TEST_F(Cli, ComplexityOfAnOpenSceneWarnsAndStrictRefuses) {
+  // The cube without its top (the last two triangles): lines leave through it.
+  std::string text = kCube;
+  text.replace(text.find("  1 5 6 1 6 2"), 13, "");
+  std::string scene = write("open.pbrt", text), json = (dir_ / "open.json").string();
+  Result r = run("complexity " + scene + " --quiet --lines 20000");
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find(scene + ": warning: "), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("the scene is not closed"), std::string::npos) << r.output;
+  r = run("complexity " + scene + " --quiet --lines 20000 --strict --json " + json);
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.output.find(scene + ": error: "), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("(--strict)"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(json));
+}
+
+TEST_F(Cli, ComplexityOfAnEmptySceneIsAnError) {
+  std::string scene = write("empty.pbrt", "WorldBegin\n");
+  Result r = run("complexity " + scene + " --quiet");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.output.find(scene + ": error: the scene has no surfaces"), std::string::npos)
+      << r.output;
+  r = run("complexity " + write("cube.pbrt", kCube) + " --subdivide 9");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.output.find("error: --subdivide must be in 0..8, got 9"), std::string::npos)
+      << r.output;
+  r = run("complexity " + write("cube.pbrt", kCube) + " --json /nonexistent/m.json");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.output.find("the folder '/nonexistent' does not exist"), std::string::npos)
+      << r.output;
+}
+
+}  // namespace
