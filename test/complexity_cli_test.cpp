@@ -47,6 +47,22 @@ TEST_F(Cli, ComplexityOfTheCubeGoesToStdoutAndJson) {
             std::string(std::istreambuf_iterator<char>(b), {}));
 }
 
+TEST_F(Cli, PointComplexityAtTheCubesCentre) {
+  std::string scene = write("cube.pbrt", kCube), json = (dir_ / "p.json").string();
+  Result r = run("complexity " + scene + " --quiet --lines 50000 --point 0.5 0.5 0.5 --rays 50000 "
+                 "--json " + json);
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("point              (0.5, 0.5, 0.5), 50000 directions, 0 lost"),
+            std::string::npos) << r.output;
+  nlohmann::json j = nlohmann::json::parse(std::ifstream(json));
+  EXPECT_NEAR(j["point"]["Hc"].get<double>(), std::log2(6.0), 1e-12);  // equal areas
+  EXPECT_NEAR(j["point"]["Icp"].get<double>(), 0.103, 0.02);  // point_complexity_test
+  r = run("complexity " + scene + " --quiet --lines 50000 --point 3 3 3");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.output.find("no direction from (3, 3, 3) meets the scene's inner surfaces"),
+            std::string::npos) << r.output;
+}
+
 TEST_F(Cli, ComplexityOfAnOpenSceneWarnsAndStrictRefuses) {
   // The cube without its top (the last two triangles): lines leave through it.
   std::string text = kCube;

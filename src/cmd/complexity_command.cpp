@@ -13,6 +13,7 @@
 #include "cmd/import_options.h"
 #include "complexity/cells.h"
 #include "complexity/complexity_json.h"
+#include "complexity/point_complexity.h"
 #include "complexity/scene_complexity.h"
 #include "core/error.h"
 #include "core/file_path.h"
@@ -33,6 +34,8 @@ struct ComplexityArgs {
   uint64_t lines = 1'000'000;
   int subdivide = 0, divisions = 8;
   uint64_t seed = 0;
+  std::vector<float> point;  // x y z, or empty
+  uint64_t rays = 100'000;
   bool strict = false, quiet = false;
   std::optional<int> nthreads;
   ImportOptions import;
@@ -69,6 +72,17 @@ void print_measures(const ComplexityArgs& args, const SceneComplexity& s) {
   fmt::print("escaped line ends  {:.4f}%\n", 100 * s.escaped_share);
 }
 
+void print_point(const PointMeasurement& m) {
+  const PointComplexity& p = m.measures;
+  fmt::print("point              ({:g}, {:g}, {:g}), {} directions, {} lost\n", m.x.x, m.x.y,
+             m.x.z, p.rays, p.lost);
+  fmt::print("Hp   (eq. 3.6)     {:.4f} bits  entropy field\n", p.entropy);
+  fmt::print("Ip   (eq. 3.8)     {:.4f} bits  mutual information field\n", p.information);
+  fmt::print("Hc   (eq. 3.16)    {:.4f} bits  cross-entropy field\n", p.cross_entropy);
+  fmt::print("Icp  (eq. 3.12)    {:.4f} bits  point complexity = distance {:.4f} + orientation {:.4f}\n",
+             p.continuous, p.distance, p.orientation);
+}
+
 int run_complexity(const ComplexityArgs& args) {
   std::unique_ptr<tbb::global_control> threads;
   if (args.nthreads) {
@@ -81,6 +95,7 @@ int run_complexity(const ComplexityArgs& args) {
     throw_error(FileLoc{}, "--subdivide must be in 0..{}, got {}", kMaxSubdivisionLevels,
                 args.subdivide);
   if (args.divisions < 1) throw_error(FileLoc{}, "--divisions must be at least 1");
+  if (args.rays < 1) throw_error(FileLoc{}, "--rays must be at least 1");
   if (!args.json_file.empty()) check_folder_writable(args.json_file);
 
   FileLoc scene_loc{source_file(args.scene)};
@@ -120,7 +135,21 @@ int run_complexity(const ComplexityArgs& args) {
                                    "than {} lines (raise --lines or lower --subdivide)",
                                    s.is_sampling_bias, s.cells, s.lines));
   print_measures(args, s);
-  if (!args.json_file.empty()) write_text_file(args.json_file, complexity_json(s));
+  std::optional<PointMeasurement> point;
+  if (!args.point.empty()) {
+    Point3 x(args.point[0], args.point[1], args.point[2]);
+    point = PointMeasurement{
+        x, point_complexity(patches, cells, channel_shares(cells, counts), x, args.rays, args.seed)};
+    if (point->measures.lost == point->measures.rays)
+      throw_error(scene_loc, "no direction from ({:g}, {:g}, {:g}) meets the scene's inner surfaces",
+                  x.x, x.y, x.z);
+    if (point->measures.lost > 0)
+      warning(scene_loc, fmt::format("{} of {} directions from the point meet no inner surface; "
+                                     "the point fields leave them out",
+                                     point->measures.lost, point->measures.rays));
+    print_point(*point);
+  }
+  if (!args.json_file.empty()) write_text_file(args.json_file, complexity_json(s, point));
   fmt::print(stderr, "entropic complexity: {} lines, {} segments, {} cells in {:.2f} s: {}lines/s, {}segments/s{}\n",
              s.lines, s.segments, s.cells, seconds, rate(double(s.lines) / seconds),
              rate(double(s.segments) / seconds),
@@ -145,6 +174,10 @@ CLI::App* add_complexity_command(CLI::App& app, std::function<int()>& run) {
                   "curved shapes (spheres, disks, ...) become N x N patches")
       ->capture_default_str();
   cmd->add_option("--seed", args->seed, "seed of the global lines")->capture_default_str();
+  cmd->add_option("--point", args->point,
+                  "also the point complexity and the entropy, MI and cross-entropy fields at x y z")
+      ->expected(3);
+  cmd->add_option("--rays", args->rays, "directions cast from the --point")->capture_default_str();
   cmd->add_option("--json", args->json_file, "also write the measures to this JSON file");
   cmd->add_flag("--strict", args->strict,
                 "refuse a scene that is not closed (more than 0.1% of line ends escape)");

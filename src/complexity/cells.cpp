@@ -19,4 +19,10 @@ ElementTree uniform_cells(const std::vector<Patch>& patches, int levels) {
   return tree;
 }
 
+int cell_at(const ElementTree& cells, int patch, const Point3& p) {
+  if (cells[patch].is_leaf()) return patch;
+  auto [a, b] = cells.patches()[patch].coordinates(p);
+  return cells.leaf_at(patch, &a, &b);
+}
+
 }  // namespace entropic

@@ -4,7 +4,7 @@
 
 namespace entropic {
 
-std::string complexity_json(const SceneComplexity& s) {
+std::string complexity_json(const SceneComplexity& s, const std::optional<PointMeasurement>& point) {
   nlohmann::ordered_json j;
   j["HP"] = s.channel.HP;
   j["HS"] = s.channel.HS;
@@ -21,6 +21,18 @@ std::string complexity_json(const SceneComplexity& s) {
   j["segments"] = s.segments;
   j["grazing_segments"] = s.grazing;
   j["escaped_share"] = s.escaped_share;
+  if (point) {
+    const PointComplexity& p = point->measures;
+    j["point"] = {{"x", {point->x.x, point->x.y, point->x.z}},
+                  {"Hp", p.entropy},
+                  {"Ip", p.information},
+                  {"Hc", p.cross_entropy},
+                  {"Icp", p.continuous},
+                  {"Icp_distance", p.distance},
+                  {"Icp_orientation", p.orientation},
+                  {"rays", p.rays},
+                  {"lost", p.lost}};
+  }
   return j.dump(2) + "\n";
 }
 

@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 
+#include "complexity/cells.h"
 #include "core/progress.h"
 #include "core/rng.h"
 #include "core/sampling.h"
@@ -93,12 +94,6 @@ class LineCaster {
     return PacketRay{o, d, 0, 2 * radius_};
   }
 
-  int cell_at(int patch, const Point3& p) const {
-    if (cells_[patch].is_leaf()) return patch;
-    auto [a, b] = scene_.patches()[patch].coordinates(p);
-    return cells_.leaf_at(patch, &a, &b);
-  }
-
   // Follows `count` lanes until each has left the scene.
   void trace(std::array<Lane, kPacket>& lanes, int count, std::vector<Segment>* segments,
              ChunkResult* result) const {
@@ -130,7 +125,7 @@ class LineCaster {
               ChunkResult* result) const {
     const std::vector<Patch>& patches = scene_.patches();
     const Patch& arrival = patches[hit.patch];  // the side facing where the line came from
-    int arrival_cell = cell_at(hit.patch, hit.p);
+    int arrival_cell = cell_at(cells_, hit.patch, hit.p);
     if (!lane.hit_before) {
       ++result->lines_hit;
       result->escapes.push_back(arrival_cell);  // the half-line before the first hit
@@ -149,7 +144,7 @@ class LineCaster {
     }
     lane.hit_before = true;
     int leaving = arrival.twin;  // the other side of the same polygon
-    lane.leaving_cell = leaving >= 0 ? cell_at(leaving, hit.p) : -1;
+    lane.leaving_cell = leaving >= 0 ? cell_at(cells_, leaving, hit.p) : -1;
     lane.leaving_t = hit.t;
     lane.leaving_normal = leaving >= 0 ? patches[leaving].normal : Normal3();
     lane.ray.tnear = hit.t + step_;

@@ -22,6 +22,22 @@ std::vector<JointEntry> segment_joint(const GlobalLineCounts& counts) {
   return joint;
 }
 
+CellShares channel_shares(const ElementTree& cells, const GlobalLineCounts& counts) {
+  // A patch side is in when some segment ends on it (any of its cells), so that cells too
+  // small for the lines to reach still count.
+  std::vector<bool> reached(size_t(cells.patch_count()), false);
+  for (size_t c = 0; c < cells.size(); ++c)
+    if (counts.segment_ends[c] > 0) reached[cells[int(c)].patch] = true;
+  CellShares shares;
+  shares.a.assign(cells.size(), 0.0);
+  auto in = [&](size_t c) { return cells[int(c)].is_leaf() && reached[cells[int(c)].patch]; };
+  for (size_t c = 0; c < cells.size(); ++c)
+    if (in(c)) shares.total_area += cells[int(c)].area;
+  for (size_t c = 0; c < cells.size(); ++c)
+    if (in(c)) shares.a[c] = cells[int(c)].area / shares.total_area;
+  return shares;
+}
+
 SceneComplexity scene_complexity(const ElementTree& cells, const GlobalLineCounts& counts) {
   if (counts.lines_hit == 0) throw std::runtime_error("the scene has no surface a line can meet");
   if (counts.segments == 0)
@@ -35,11 +51,12 @@ SceneComplexity scene_complexity(const ElementTree& cells, const GlobalLineCount
   std::vector<JointEntry> joint = segment_joint(counts);
   s.channel = channel_measures(joint, int(cells.size()));
 
+  CellShares shares = channel_shares(cells, counts);
+  s.area = shares.total_area;
   uint64_t ends = 0, escapes = 0;
   for (size_t c = 0; c < cells.size(); ++c) {
-    if (counts.segment_ends[c] == 0) continue;
+    if (!(shares.a[c] > 0)) continue;
     ++s.cells;
-    s.area += cells[int(c)].area;
     ends += counts.segment_ends[c];
     escapes += counts.escapes[c];
   }

@@ -5,6 +5,7 @@
 
 #include <cstdint>
 
+#include "complexity/cells.h"
 #include "complexity/channel.h"
 #include "complexity/global_lines.h"
 
@@ -20,8 +21,9 @@ struct SceneComplexity {
   // segments (each segment's two orientations are one sample): when it is not small against
   // IS, the cells are too many for the lines.
   double is_sampling_bias = 0;
-  // The cells segments reach: the scene's inner surfaces. The sides of surfaces that only
-  // face outwards (the outside of a closed room) get no segment and are not part of it.
+  // The cells of the patch sides segments reach: the scene's inner surfaces. The sides of
+  // surfaces that only face outwards (the outside of a closed room) get no segment and are
+  // not part of it.
   int cells = 0;
   double area = 0;  // A_T, of those cells
   uint64_t lines = 0, lines_hit = 0, segments = 0, grazing = 0;
@@ -34,6 +36,9 @@ struct SceneComplexity {
 // segment counts in both orientations, so p is symmetric (reciprocity a_i F_ij = a_j F_ji
 // holds exactly) and its row sums, the cells' shares of segment ends, estimate a_i = A_i / A_T.
 std::vector<JointEntry> segment_joint(const GlobalLineCounts& counts);
+
+// The cells of the channel (those of the patch sides segments reach) with a_i = A_i / A_T.
+CellShares channel_shares(const ElementTree& cells, const GlobalLineCounts& counts);
 
 // Throws std::runtime_error if no line has a segment (no geometry, or nothing that encloses
 // anything).
