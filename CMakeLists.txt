@@ -130,7 +130,7 @@ entropic_module(radiosity core scene integrators image cameras criteria)
 entropic_module(builder core parser mgf scene integrators radiosity textures criteria)
 entropic_module(regress core parser builder image tomlplusplus::tomlplusplus
                 nlohmann_json::nlohmann_json)
-entropic_module(complexity core scene radiosity nlohmann_json::nlohmann_json)
+entropic_module(complexity core scene radiosity image nlohmann_json::nlohmann_json)
 entropic_module(cmd core builder image regress complexity CLI11::CLI11)
 
 add_executable(entropic src/cmd/main.cpp)

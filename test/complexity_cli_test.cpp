@@ -63,6 +63,23 @@ TEST_F(Cli, PointComplexityAtTheCubesCentre) {
             std::string::npos) << r.output;
 }
 
+TEST_F(Cli, FieldMapsOfTheCube) {
+  std::string scene = write("cube.pbrt", kCube), prefix = (dir_ / "maps").string();
+  Result r = run("complexity " + scene + " --quiet --lines 20000 --slice z=0.5 --grid 8 "
+                 "--rays 500 --maps " + prefix);
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("field maps         z=0.5, 8x8 points, 500 directions each"),
+            std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("Hc               [2.585, 2.585]"), std::string::npos) << r.output;
+  for (const char* f : {".exr", ".Hp.png", ".Ip.png", ".Hc.png", ".Icp.png", ".Icp_distance.png",
+                        ".Icp_orientation.png"})
+    EXPECT_TRUE(fs::exists(prefix + f)) << f;
+  r = run("complexity " + scene + " --slice q=1");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.output.find("error: --slice: slice 'q=1' is not AXIS=VALUE"), std::string::npos)
+      << r.output;
+}
+
 TEST_F(Cli, ComplexityOfAnOpenSceneWarnsAndStrictRefuses) {
   // The cube without its top (the last two triangles): lines leave through it.
   std::string text = kCube;

@@ -13,11 +13,14 @@
 #include "cmd/import_options.h"
 #include "complexity/cells.h"
 #include "complexity/complexity_json.h"
+#include "complexity/field_grid.h"
+#include "complexity/field_maps.h"
 #include "complexity/point_complexity.h"
 #include "complexity/scene_complexity.h"
 #include "core/error.h"
 #include "core/file_path.h"
 #include "core/progress.h"
+#include "image/image.h"
 #include "parser/scene_builder.h"
 #include "radiosity/patches.h"
 
@@ -35,7 +38,9 @@ struct ComplexityArgs {
   int subdivide = 0, divisions = 8;
   uint64_t seed = 0;
   std::vector<float> point;  // x y z, or empty
-  uint64_t rays = 100'000;
+  std::optional<uint64_t> rays;  // default: 10^5 at a --point, 10^4 a grid point
+  std::string slice, maps_prefix = "complexity";
+  int grid = 64;
   bool strict = false, quiet = false;
   std::optional<int> nthreads;
   ImportOptions import;
@@ -83,6 +88,26 @@ void print_point(const PointMeasurement& m) {
              p.continuous, p.distance, p.orientation);
 }
 
+SliceMeasurement measure_slice(const ComplexityArgs& args, const Slice& slice,
+                               const PatchScene& patches, const ElementTree& cells,
+                               const CellShares& shares) {
+  SliceMeasurement m;
+  m.slice = slice;
+  m.rays = args.rays.value_or(10'000);
+  ProgressReporter progress((long long)slice.width * slice.height, "field maps", args.quiet);
+  FieldGrid grid =
+      field_grid(patches, cells, shares, patches.bounds(), slice, m.rays, args.seed, &progress);
+  progress.done();
+  m.ranges = write_field_maps(grid, args.maps_prefix, std::max(1, 256 / slice.width));
+  m.files = field_map_files(args.maps_prefix);
+  fmt::print("field maps         {}={:g}, {}x{} points, {} directions each -> {}.*\n",
+             char('x' + slice.axis), slice.value, slice.width, slice.height, m.rays,
+             args.maps_prefix);
+  for (const FieldRange& r : m.ranges)
+    fmt::print("  {:<16} [{:.3f}, {:.3f}]\n", r.name, r.min, r.max);
+  return m;
+}
+
 int run_complexity(const ComplexityArgs& args) {
   std::unique_ptr<tbb::global_control> threads;
   if (args.nthreads) {
@@ -95,7 +120,18 @@ int run_complexity(const ComplexityArgs& args) {
     throw_error(FileLoc{}, "--subdivide must be in 0..{}, got {}", kMaxSubdivisionLevels,
                 args.subdivide);
   if (args.divisions < 1) throw_error(FileLoc{}, "--divisions must be at least 1");
-  if (args.rays < 1) throw_error(FileLoc{}, "--rays must be at least 1");
+  if (args.rays && *args.rays < 1) throw_error(FileLoc{}, "--rays must be at least 1");
+  if (args.grid < 2 || args.grid > 1024) throw_error(FileLoc{}, "--grid must be in 2..1024");
+  std::optional<Slice> slice;
+  if (!args.slice.empty()) {
+    try {
+      slice = parse_slice(args.slice);
+    } catch (const std::invalid_argument& e) {
+      throw_error(FileLoc{}, "--slice: {}", e.what());
+    }
+    slice->width = slice->height = args.grid;
+    for (const std::string& file : field_map_files(args.maps_prefix)) check_image_writable(file);
+  }
   if (!args.json_file.empty()) check_folder_writable(args.json_file);
 
   FileLoc scene_loc{source_file(args.scene)};
@@ -139,7 +175,8 @@ int run_complexity(const ComplexityArgs& args) {
   if (!args.point.empty()) {
     Point3 x(args.point[0], args.point[1], args.point[2]);
     point = PointMeasurement{
-        x, point_complexity(patches, cells, channel_shares(cells, counts), x, args.rays, args.seed)};
+        x, point_complexity(patches, cells, channel_shares(cells, counts), x,
+                            args.rays.value_or(100'000), args.seed)};
     if (point->measures.lost == point->measures.rays)
       throw_error(scene_loc, "no direction from ({:g}, {:g}, {:g}) meets the scene's inner surfaces",
                   x.x, x.y, x.z);
@@ -149,7 +186,9 @@ int run_complexity(const ComplexityArgs& args) {
                                      point->measures.lost, point->measures.rays));
     print_point(*point);
   }
-  if (!args.json_file.empty()) write_text_file(args.json_file, complexity_json(s, point));
+  std::optional<SliceMeasurement> maps;
+  if (slice) maps = measure_slice(args, *slice, patches, cells, channel_shares(cells, counts));
+  if (!args.json_file.empty()) write_text_file(args.json_file, complexity_json(s, point, maps));
   fmt::print(stderr, "entropic complexity: {} lines, {} segments, {} cells in {:.2f} s: {}lines/s, {}segments/s{}\n",
              s.lines, s.segments, s.cells, seconds, rate(double(s.lines) / seconds),
              rate(double(s.segments) / seconds),
@@ -177,7 +216,14 @@ CLI::App* add_complexity_command(CLI::App& app, std::function<int()>& run) {
   cmd->add_option("--point", args->point,
                   "also the point complexity and the entropy, MI and cross-entropy fields at x y z")
       ->expected(3);
-  cmd->add_option("--rays", args->rays, "directions cast from the --point")->capture_default_str();
+  cmd->add_option("--rays", args->rays,
+                  "directions cast from the --point (default 10^5) or each grid point (10^4)");
+  cmd->add_option("--slice", args->slice,
+                  "field maps on the plane AXIS=VALUE (x, y or z) across the scene's bounds");
+  cmd->add_option("--grid", args->grid, "field map points per side")->capture_default_str();
+  cmd->add_option("--maps", args->maps_prefix,
+                  "field map files: PREFIX.exr (a channel per field) and PREFIX.FIELD.png")
+      ->capture_default_str();
   cmd->add_option("--json", args->json_file, "also write the measures to this JSON file");
   cmd->add_flag("--strict", args->strict,
                 "refuse a scene that is not closed (more than 0.1% of line ends escape)");

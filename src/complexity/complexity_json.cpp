@@ -4,7 +4,8 @@
 
 namespace entropic {
 
-std::string complexity_json(const SceneComplexity& s, const std::optional<PointMeasurement>& point) {
+std::string complexity_json(const SceneComplexity& s, const std::optional<PointMeasurement>& point,
+                            const std::optional<SliceMeasurement>& slice) {
   nlohmann::ordered_json j;
   j["HP"] = s.channel.HP;
   j["HS"] = s.channel.HS;
@@ -32,6 +33,16 @@ std::string complexity_json(const SceneComplexity& s, const std::optional<PointM
                   {"Icp_orientation", p.orientation},
                   {"rays", p.rays},
                   {"lost", p.lost}};
+  }
+  if (slice) {
+    nlohmann::ordered_json ranges;
+    for (const FieldRange& r : slice->ranges) ranges[r.name] = {r.min, r.max};
+    j["slice"] = {{"axis", std::string(1, char('x' + slice->slice.axis))},
+                  {"value", slice->slice.value},
+                  {"grid", {slice->slice.width, slice->slice.height}},
+                  {"rays_per_point", slice->rays},
+                  {"ranges", ranges},
+                  {"files", slice->files}};
   }
   return j.dump(2) + "\n";
 }

@@ -4,6 +4,7 @@
 #include <optional>
 #include <string>
 
+#include "complexity/field_maps.h"
 #include "complexity/point_complexity.h"
 #include "complexity/scene_complexity.h"
 
@@ -14,7 +15,15 @@ struct PointMeasurement {
   PointComplexity measures;
 };
 
+struct SliceMeasurement {
+  Slice slice;
+  uint64_t rays = 0;  // per point
+  std::vector<FieldRange> ranges;
+  std::vector<std::string> files;
+};
+
 std::string complexity_json(const SceneComplexity& s,
-                            const std::optional<PointMeasurement>& point = std::nullopt);
+                            const std::optional<PointMeasurement>& point = std::nullopt,
+                            const std::optional<SliceMeasurement>& slice = std::nullopt);
 
 }  // namespace entropic

@@ -103,4 +103,23 @@ Image heatmap(const std::vector<float>& values, int w, int h, HeatmapScale scale
   return image;
 }
 
+void draw_contours(Image& picture, const std::vector<float>& values, int w, int h,
+                   HeatmapRange range, int levels) {
+  const float span = range.max - range.min;
+  if (!(span > 0) || levels < 2) return;
+  auto band = [&](int x, int y) {
+    float v = values[size_t(y) * w + x];
+    if (!std::isfinite(v)) return -1;
+    return std::clamp(int(std::floor((v - range.min) / span * levels)), 0, levels - 1);
+  };
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      int b = band(x, y);
+      if (b < 0) continue;
+      bool edge = (x + 1 < w && band(x + 1, y) >= 0 && band(x + 1, y) != b) ||
+                  (y + 1 < h && band(x, y + 1) >= 0 && band(x, y + 1) != b);
+      if (edge) picture.set_rgb(x, y, RGB(0));
+    }
+}
+
 }  // namespace entropic

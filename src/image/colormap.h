@@ -37,4 +37,10 @@ HeatmapRange heatmap_range(const std::vector<float>& values, const HeatmapScale&
 // and tick marks at every quarter of the range. The result is a linear RGB image.
 Image heatmap(const std::vector<float>& values, int w, int h, HeatmapScale scale);
 
+// Draws contour lines into the map part of a heatmap() picture of the same values: black where
+// a pixel and its right or lower neighbour fall on different sides of one of the `levels` - 1
+// values that split `range` evenly. Non-finite values draw nothing.
+void draw_contours(Image& picture, const std::vector<float>& values, int w, int h,
+                   HeatmapRange range, int levels);
+
 }  // namespace entropic

@@ -80,5 +80,24 @@ TEST(Colormap, HeatmapPixelsAndColourBar) {
   EXPECT_THROW(heatmap(v, 5, h, HeatmapScale{}), std::invalid_argument);
 }
 
+// A ramp 0 .. 1 along x split into 4 bands: lines where the band changes, between columns
+// (the left pixel of each pair is drawn), and none where values are missing.
+TEST(Colormap, ContoursFollowBandChanges) {
+  const int w = 8, h = 2;
+  std::vector<float> v(w * h);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) v[y * w + x] = x / 7.0f;
+  v[1 * w + 5] = std::nanf("");
+  Image picture = heatmap(v, w, h, HeatmapScale::fixed(0, 1));
+  draw_contours(picture, v, w, h, {0, 1}, 4);
+  // Bands floor(4 x / 7): 0 0 1 1 2 2 3 3.
+  for (int x = 0; x < w; ++x) {
+    bool line = x == 1 || x == 3 || x == 5;
+    EXPECT_EQ(picture.rgb_at(x, 0).r == 0 && picture.rgb_at(x, 0).g == 0, line || x == 0) << x;
+  }
+  // Row 1: beside the NaN at x = 5 no line is drawn (row 0's x = 5 has one).
+  EXPECT_NE(picture.rgb_at(4, 1).g, 0);
+}
+
 }  // namespace
 }  // namespace entropic
