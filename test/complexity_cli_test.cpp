@@ -1,6 +1,7 @@
 // `entropic complexity` as a user runs it: the measures, the JSON file, and refusals.
 #include <gtest/gtest.h>
 
+#include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
 #include <filesystem>
@@ -78,6 +79,41 @@ TEST_F(Cli, FieldMapsOfTheCube) {
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.output.find("error: --slice: slice 'q=1' is not AXIS=VALUE"), std::string::npos)
       << r.output;
+}
+
+// A unit cube inside the 2 x 2 x 2 room, at x offset `x`.
+std::string room_with_cube(float x) {
+  return fmt::format(R"(WorldBegin
+AttributeBegin
+Scale 2 2 2
+{}AttributeEnd
+AttributeBegin
+Translate {} 0.7 0.7
+Scale 0.5 0.5 0.5
+{}AttributeEnd
+)", std::string(kCube).substr(11), x, std::string(kCube).substr(11));
+}
+
+TEST_F(Cli, AnimationComplexityOfAMovingCube) {
+  std::string a = write("a.pbrt", room_with_cube(0.2f)), b = write("b.pbrt", room_with_cube(0.7f));
+  std::string json = (dir_ / "anim.json").string();
+  Result r = run("complexity --quiet --lines 50000 --animation " + a + " " + b + " " + b +
+                 " --json " + json);
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("frames 2-3: Ca 0.0000, De 0.0000"), std::string::npos) << r.output;
+  nlohmann::json j = nlohmann::json::parse(std::ifstream(json));
+  ASSERT_EQ(j["frames"].size(), 3u);
+  double moved = j["pairs"][0]["Ca"].get<double>();
+  EXPECT_GT(moved, 0);
+  EXPECT_EQ(j["pairs"][1]["Ca"].get<double>(), 0);  // the same lines through the same frame
+  EXPECT_DOUBLE_EQ(j["Ca"].get<double>(), moved);    // eq. 3.34: the sum over consecutive pairs
+  r = run("complexity --quiet --lines 5000 --animation " + a + " " + write("c.pbrt", kCube));
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.output.find("an animation's frames must have the same patches"), std::string::npos)
+      << r.output;
+  r = run("complexity " + a + " --animation " + a + " " + b);
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.output.find("give either a SCENE or --animation"), std::string::npos) << r.output;
 }
 
 TEST_F(Cli, ComplexityOfAnOpenSceneWarnsAndStrictRefuses) {

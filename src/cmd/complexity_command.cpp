@@ -12,6 +12,7 @@
 #include "builder/build.h"
 #include "cmd/import_options.h"
 #include "complexity/cells.h"
+#include "complexity/animation.h"
 #include "complexity/complexity_json.h"
 #include "complexity/field_grid.h"
 #include "complexity/field_maps.h"
@@ -38,6 +39,7 @@ struct ComplexityArgs {
   int subdivide = 0, divisions = 8;
   uint64_t seed = 0;
   std::vector<float> point;  // x y z, or empty
+  std::vector<std::string> animation;  // frame files, or empty
   std::optional<uint64_t> rays;  // default: 10^5 at a --point, 10^4 a grid point
   std::string slice, maps_prefix = "complexity";
   int grid = 64;
@@ -108,6 +110,140 @@ SliceMeasurement measure_slice(const ComplexityArgs& args, const Slice& slice,
   return m;
 }
 
+// One scene's patches, cells and global lines.
+struct Measured {
+  std::string path;
+  FileLoc loc;
+  std::unique_ptr<PatchScene> patches;
+  std::unique_ptr<ElementTree> cells;  // points into *patches
+  GlobalLineCounts counts;
+  SceneComplexity s;
+  double seconds = 0;  // casting the lines
+};
+
+Measured measure_scene(const ComplexityArgs& args, const std::string& path, const char* title) {
+  Measured m;
+  m.path = path;
+  m.loc = FileLoc{source_file(path)};
+  {
+    BuiltScene built = build_scene(read_scene_file(path, args.import));
+    PatchOptions patch_options;
+    patch_options.divisions = args.divisions;
+    patch_options.all_two_sided = true;
+    patch_options.material_warnings = false;  // the measures are purely geometric
+    m.patches = std::make_unique<PatchScene>(built.scene, patch_options);
+  }
+  if (m.patches->patches().empty())
+    throw_error(m.loc, "the scene has no surfaces: scene complexity needs geometry");
+  m.cells = std::make_unique<ElementTree>(uniform_cells(m.patches->patches(), args.subdivide));
+
+  auto t0 = std::chrono::steady_clock::now();
+  ProgressReporter progress((long long)args.lines, title, args.quiet);
+  m.counts = cast_global_lines(*m.patches, *m.cells, {args.lines, args.seed}, &progress);
+  progress.done();
+  m.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  try {
+    m.s = scene_complexity(*m.cells, m.counts);
+  } catch (const std::runtime_error& e) {
+    throw_error(m.loc, "{}", e.what());
+  }
+  if (m.s.escaped_share > kEscapeBound) {
+    std::string why = fmt::format(
+        "{:.3f}% of the line ends on the scene's surfaces escape (bound {:g}%): the scene is "
+        "not closed, and the measures assume it is",
+        100 * m.s.escaped_share, 100 * kEscapeBound);
+    if (args.strict) throw_error(m.loc, "{} (--strict)", why);
+    warning(m.loc, why);
+  }
+  // The bias is first-order: beyond a tenth of IS it is no longer a small correction.
+  if (m.s.is_sampling_bias > 0.1 * std::max(m.s.channel.IS, 1e-3))
+    warning(m.loc, fmt::format("IS is biased upwards by about {:.3g} bits: {} cells need more "
+                               "than {} lines (raise --lines or lower --subdivide)",
+                               m.s.is_sampling_bias, m.s.cells, m.s.lines));
+  return m;
+}
+
+void print_summary(uint64_t lines, uint64_t segments, size_t cells, double seconds,
+                   const std::string& json_file) {
+  fmt::print(stderr,
+             "entropic complexity: {} lines, {} segments, {} cells in {:.2f} s: {}lines/s, "
+             "{}segments/s{}\n",
+             lines, segments, cells, seconds, rate(double(lines) / seconds),
+             rate(double(segments) / seconds), json_file.empty() ? "" : " -> " + json_file);
+}
+
+int run_scene(const ComplexityArgs& args, const std::optional<Slice>& slice) {
+  Measured m = measure_scene(args, args.scene, "global lines");
+  const SceneComplexity& s = m.s;
+  print_measures(args, s);
+  std::optional<PointMeasurement> point;
+  CellShares shares = channel_shares(*m.cells, m.counts);
+  if (!args.point.empty()) {
+    Point3 x(args.point[0], args.point[1], args.point[2]);
+    point = PointMeasurement{
+        x, point_complexity(*m.patches, *m.cells, shares, x, args.rays.value_or(100'000), args.seed)};
+    if (point->measures.lost == point->measures.rays)
+      throw_error(m.loc, "no direction from ({:g}, {:g}, {:g}) meets the scene's inner surfaces",
+                  x.x, x.y, x.z);
+    if (point->measures.lost > 0)
+      warning(m.loc, fmt::format("{} of {} directions from the point meet no inner surface; "
+                                 "the point fields leave them out",
+                                 point->measures.lost, point->measures.rays));
+    print_point(*point);
+  }
+  std::optional<SliceMeasurement> maps;
+  if (slice) maps = measure_slice(args, *slice, *m.patches, *m.cells, shares);
+  if (!args.json_file.empty()) write_text_file(args.json_file, complexity_json(s, point, maps));
+  print_summary(s.lines, s.segments, size_t(s.cells), m.seconds, args.json_file);
+  return 0;
+}
+
+// Eqs. 3.33-3.36 over the frames, all cast with the same lines (the same seed), so that frames
+// that do not differ give 0.
+int run_animation(const ComplexityArgs& args) {
+  std::vector<Measured> frames;
+  std::vector<std::vector<JointEntry>> joints;
+  size_t cell_count = 0;
+  for (size_t k = 0; k < args.animation.size(); ++k) {
+    std::string title = fmt::format("frame {}/{}", k + 1, args.animation.size());
+    Measured m = measure_scene(args, args.animation[k], title.c_str());
+    if (k == 0) cell_count = m.cells->size();
+    if (m.cells->size() != cell_count)
+      throw_error(m.loc, "this frame has {} cells, the first frame {}: an animation's frames must "
+                  "have the same patches", m.cells->size(), cell_count);
+    joints.push_back(segment_joint(m.counts));
+    // Only the joints and the measures are kept from here on.
+    m.cells.reset();
+    m.patches.reset();
+    m.counts = GlobalLineCounts{};
+    frames.push_back(std::move(m));
+  }
+  AnimationMeasurement a;
+  uint64_t lines = 0, segments = 0;
+  double seconds = 0;
+  for (const Measured& m : frames) {
+    a.frames.push_back({m.path, m.s});
+    lines += m.s.lines;
+    segments += m.s.segments;
+    seconds += m.seconds;
+    fmt::print("frame {:<3} {}: IS {:.4f}, IcS {:.4f}, HS {:.4f}, escaped {:.4f}%\n",
+               a.frames.size(), m.path, m.s.channel.IS, m.s.ic_s, m.s.channel.HS,
+               100 * m.s.escaped_share);
+  }
+  for (size_t k = 0; k + 1 < frames.size(); ++k) {
+    FramePair f = compare_frames(joints[k], joints[k + 1], int(cell_count));
+    a.pairs.push_back(f);
+    a.complexity += f.complexity;  // eq. 3.34
+    a.euclidean += f.euclidean;
+    fmt::print("frames {}-{}: Ca {:.4f}, De {:.4f}\n", k + 1, k + 2, f.complexity, f.euclidean);
+  }
+  fmt::print("animation  {} frames: Ca (eq. 3.34) {:.4f}, De (eq. 3.36) {:.4f}\n", frames.size(),
+             a.complexity, a.euclidean);
+  if (!args.json_file.empty()) write_text_file(args.json_file, animation_json(a));
+  print_summary(lines, segments, size_t(frames.front().s.cells), seconds, args.json_file);
+  return 0;
+}
+
 int run_complexity(const ComplexityArgs& args) {
   std::unique_ptr<tbb::global_control> threads;
   if (args.nthreads) {
@@ -115,6 +251,10 @@ int run_complexity(const ComplexityArgs& args) {
     threads = std::make_unique<tbb::global_control>(
         tbb::global_control::max_allowed_parallelism, size_t(*args.nthreads));
   }
+  if (args.scene.empty() == args.animation.empty())
+    throw_error(FileLoc{}, "give either a SCENE or --animation with its frames");
+  if (!args.animation.empty() && (!args.point.empty() || !args.slice.empty()))
+    throw_error(FileLoc{}, "--point and --slice measure one scene, not an --animation");
   if (args.lines < 1) throw_error(FileLoc{}, "--lines must be at least 1");
   if (args.subdivide < 0 || args.subdivide > kMaxSubdivisionLevels)
     throw_error(FileLoc{}, "--subdivide must be in 0..{}, got {}", kMaxSubdivisionLevels,
@@ -133,67 +273,7 @@ int run_complexity(const ComplexityArgs& args) {
     for (const std::string& file : field_map_files(args.maps_prefix)) check_image_writable(file);
   }
   if (!args.json_file.empty()) check_folder_writable(args.json_file);
-
-  FileLoc scene_loc{source_file(args.scene)};
-  BuiltScene built = build_scene(read_scene_file(args.scene, args.import));
-  PatchOptions patch_options;
-  patch_options.divisions = args.divisions;
-  patch_options.all_two_sided = true;
-  patch_options.material_warnings = false;  // the measures are purely geometric
-  PatchScene patches(built.scene, patch_options);
-  if (patches.patches().empty())
-    throw_error(scene_loc, "the scene has no surfaces: scene complexity needs geometry");
-  ElementTree cells = uniform_cells(patches.patches(), args.subdivide);
-
-  auto t0 = std::chrono::steady_clock::now();
-  ProgressReporter progress((long long)args.lines, "global lines", args.quiet);
-  GlobalLineCounts counts = cast_global_lines(patches, cells, {args.lines, args.seed}, &progress);
-  progress.done();
-  double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-
-  SceneComplexity s;
-  try {
-    s = scene_complexity(cells, counts);
-  } catch (const std::runtime_error& e) {
-    throw_error(scene_loc, "{}", e.what());
-  }
-  if (s.escaped_share > kEscapeBound) {
-    std::string why = fmt::format(
-        "{:.3f}% of the line ends on the scene's surfaces escape (bound {:g}%): the scene is "
-        "not closed, and the measures assume it is",
-        100 * s.escaped_share, 100 * kEscapeBound);
-    if (args.strict) throw_error(scene_loc, "{} (--strict)", why);
-    warning(scene_loc, why);
-  }
-  // The bias is first-order: beyond a tenth of IS it is no longer a small correction.
-  if (s.is_sampling_bias > 0.1 * std::max(s.channel.IS, 1e-3))
-    warning(scene_loc, fmt::format("IS is biased upwards by about {:.3g} bits: {} cells need more "
-                                   "than {} lines (raise --lines or lower --subdivide)",
-                                   s.is_sampling_bias, s.cells, s.lines));
-  print_measures(args, s);
-  std::optional<PointMeasurement> point;
-  if (!args.point.empty()) {
-    Point3 x(args.point[0], args.point[1], args.point[2]);
-    point = PointMeasurement{
-        x, point_complexity(patches, cells, channel_shares(cells, counts), x,
-                            args.rays.value_or(100'000), args.seed)};
-    if (point->measures.lost == point->measures.rays)
-      throw_error(scene_loc, "no direction from ({:g}, {:g}, {:g}) meets the scene's inner surfaces",
-                  x.x, x.y, x.z);
-    if (point->measures.lost > 0)
-      warning(scene_loc, fmt::format("{} of {} directions from the point meet no inner surface; "
-                                     "the point fields leave them out",
-                                     point->measures.lost, point->measures.rays));
-    print_point(*point);
-  }
-  std::optional<SliceMeasurement> maps;
-  if (slice) maps = measure_slice(args, *slice, patches, cells, channel_shares(cells, counts));
-  if (!args.json_file.empty()) write_text_file(args.json_file, complexity_json(s, point, maps));
-  fmt::print(stderr, "entropic complexity: {} lines, {} segments, {} cells in {:.2f} s: {}lines/s, {}segments/s{}\n",
-             s.lines, s.segments, s.cells, seconds, rate(double(s.lines) / seconds),
-             rate(double(s.segments) / seconds),
-             args.json_file.empty() ? "" : " -> " + args.json_file);
-  return 0;
+  return args.animation.empty() ? run_scene(args, slice) : run_animation(args);
 }
 
 }  // namespace
@@ -204,7 +284,10 @@ CLI::App* add_complexity_command(CLI::App& app, std::function<int()>& run) {
       "complexity",
       "Scene complexity from global lines (thesis §2.6): HP, HS, HJ, IS over the scene's "
       "patches, the continuous mutual information IcS and the discretisation error");
-  cmd->add_option("scene", args->scene, "scene file (.pbrt or .mgf)")->required();
+  cmd->add_option("scene", args->scene, "scene file (.pbrt or .mgf)");
+  cmd->add_option("--animation", args->animation,
+                  "animation complexity of these frames (scene files with the same patches)")
+      ->expected(2, -1);
   cmd->add_option("--lines", args->lines, "number of global lines")->capture_default_str();
   cmd->add_option("--subdivide", args->subdivide,
                   "split every patch N times into four (4^N cells a patch)")

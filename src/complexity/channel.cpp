@@ -16,7 +16,7 @@ std::vector<double> marginals(std::span<const JointEntry> joint, int cell_count)
 double plogp(double p) { return p > 0 ? p * std::log2(p) : 0; }
 
 // I_ij of eq. 2.93, which is p_ij log(p_ij / (a_i a_j)).
-double pair_information(const JointEntry& e, const std::vector<double>& a) {
+double information_of(const JointEntry& e, const std::vector<double>& a) {
   return e.p > 0 ? e.p * std::log2(e.p / (a[e.i] * a[e.j])) : 0;
 }
 
@@ -31,9 +31,16 @@ ChannelMeasures channel_measures(std::span<const JointEntry> joint, int cell_cou
     double F = e.p / a[e.i];
     m.HS -= a[e.i] * plogp(F);
     m.HJ -= plogp(e.p);
-    m.IS += pair_information(e, a);
+    m.IS += information_of(e, a);
   }
   return m;
+}
+
+std::vector<JointEntry> pair_information(std::span<const JointEntry> joint, int cell_count) {
+  std::vector<double> a = marginals(joint, cell_count);
+  std::vector<JointEntry> I(joint.begin(), joint.end());
+  for (JointEntry& e : I) e.p = information_of(e, a);
+  return I;
 }
 
 }  // namespace entropic

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <span>
+#include <vector>
 
 namespace entropic {
 
@@ -23,5 +24,9 @@ struct ChannelMeasures {
 // The measures of a joint distribution over cells 0 .. cell_count-1 (entries summing to 1;
 // a_i is the row sum, F_ij = p_ij / a_i).
 ChannelMeasures channel_measures(std::span<const JointEntry> joint, int cell_count);
+
+// The joint's entries with p replaced by the pair's share of IS,
+// I_ij = a_i F_ij log(F_ij / a_j) (eqs. 2.93 and 3.32; symmetric, negative where F_ij < a_j).
+std::vector<JointEntry> pair_information(std::span<const JointEntry> joint, int cell_count);
 
 }  // namespace entropic

@@ -4,8 +4,9 @@
 
 namespace entropic {
 
-std::string complexity_json(const SceneComplexity& s, const std::optional<PointMeasurement>& point,
-                            const std::optional<SliceMeasurement>& slice) {
+namespace {
+
+nlohmann::ordered_json scene_json(const SceneComplexity& s) {
   nlohmann::ordered_json j;
   j["HP"] = s.channel.HP;
   j["HS"] = s.channel.HS;
@@ -22,6 +23,29 @@ std::string complexity_json(const SceneComplexity& s, const std::optional<PointM
   j["segments"] = s.segments;
   j["grazing_segments"] = s.grazing;
   j["escaped_share"] = s.escaped_share;
+  return j;
+}
+
+}  // namespace
+
+std::string animation_json(const AnimationMeasurement& a) {
+  nlohmann::ordered_json j, frames = nlohmann::ordered_json::array(), pairs = nlohmann::ordered_json::array();
+  for (const AnimationMeasurement::Frame& f : a.frames) {
+    nlohmann::ordered_json frame = scene_json(f.measures);
+    frame["file"] = f.file;
+    frames.push_back(frame);
+  }
+  for (const FramePair& p : a.pairs) pairs.push_back({{"Ca", p.complexity}, {"De", p.euclidean}});
+  j["frames"] = frames;
+  j["pairs"] = pairs;
+  j["Ca"] = a.complexity;
+  j["De"] = a.euclidean;
+  return j.dump(2) + "\n";
+}
+
+std::string complexity_json(const SceneComplexity& s, const std::optional<PointMeasurement>& point,
+                            const std::optional<SliceMeasurement>& slice) {
+  nlohmann::ordered_json j = scene_json(s);
   if (point) {
     const PointComplexity& p = point->measures;
     j["point"] = {{"x", {point->x.x, point->x.y, point->x.z}},

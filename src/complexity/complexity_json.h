@@ -4,6 +4,7 @@
 #include <optional>
 #include <string>
 
+#include "complexity/animation.h"
 #include "complexity/field_maps.h"
 #include "complexity/point_complexity.h"
 #include "complexity/scene_complexity.h"
@@ -21,6 +22,18 @@ struct SliceMeasurement {
   std::vector<FieldRange> ranges;
   std::vector<std::string> files;
 };
+
+struct AnimationMeasurement {
+  struct Frame {
+    std::string file;
+    SceneComplexity measures;
+  };
+  std::vector<Frame> frames;
+  std::vector<FramePair> pairs;  // consecutive frames
+  double complexity = 0, euclidean = 0;  // C_a and D_e of the sequence
+};
+
+std::string animation_json(const AnimationMeasurement& a);
 
 std::string complexity_json(const SceneComplexity& s,
                             const std::optional<PointMeasurement>& point = std::nullopt,
