@@ -20,7 +20,8 @@ ElementTree uniform_cells(const std::vector<Patch>& patches, int levels) {
 }
 
 int cell_at(const ElementTree& cells, int patch, const Point3& p) {
-  if (cells[patch].is_leaf()) return patch;
+  // Unsubdivided cells are the patches: no need to touch the (large, scattered) elements.
+  if (cells.size() == size_t(cells.patch_count()) || cells[patch].is_leaf()) return patch;
   auto [a, b] = cells.patches()[patch].coordinates(p);
   return cells.leaf_at(patch, &a, &b);
 }

@@ -1,6 +1,7 @@
 #include "complexity/global_lines.h"
 
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_invoke.h>
 
 #include <algorithm>
 #include <array>
@@ -67,6 +68,7 @@ class LineCaster {
     PCG32 rng(hash_values({seed, chunk}), 0x2d5b0a6bd1f3c9e7ULL);
     ChunkResult result;
     std::vector<Segment> segments;
+    segments.reserve(2 * lines);
     for (uint64_t first = 0; first < lines; first += kPacket) {
       int count = int(std::min<uint64_t>(kPacket, lines - first));
       std::array<Lane, kPacket> lanes;
@@ -158,6 +160,32 @@ class LineCaster {
 
 }  // namespace
 
+// The pairs of two sorted lists, equal pairs added (a's first).
+std::vector<CellPair> merge_pairs(const std::vector<CellPair>& a, const std::vector<CellPair>& b) {
+  std::vector<CellPair> merged;
+  merged.reserve(a.size() + b.size());
+  auto before = [](const CellPair& p, const CellPair& q) {
+    return p.i != q.i ? p.i < q.i : p.j < q.j;
+  };
+  size_t i = 0, j = 0;
+  while (i < a.size() || j < b.size()) {
+    const CellPair& next = j == b.size() || (i < a.size() && !before(b[j], a[i])) ? a[i++] : b[j++];
+    add_sorted(merged, next.i, next.j, next.segments, next.sum_log2_kernel);
+  }
+  return merged;
+}
+
+// The chunks' pairs merged in a fixed binary tree over the chunk range [lo, hi), its halves in
+// parallel: each pair's sum is added in the same order for any thread count.
+std::vector<CellPair> reduce_pairs(std::vector<ChunkResult>& results, size_t lo, size_t hi) {
+  if (hi - lo == 1) return std::move(results[lo].pairs);
+  size_t mid = lo + (hi - lo) / 2;
+  std::vector<CellPair> left, right;
+  tbb::parallel_invoke([&] { left = reduce_pairs(results, lo, mid); },
+                       [&] { right = reduce_pairs(results, mid, hi); });
+  return merge_pairs(left, right);
+}
+
 GlobalLineCounts cast_global_lines(const PatchScene& scene, const ElementTree& cells,
                                    const GlobalLineOptions& options, ProgressReporter* progress) {
   LineCaster caster(scene, cells, scene.bounds());
@@ -174,20 +202,13 @@ GlobalLineCounts cast_global_lines(const PatchScene& scene, const ElementTree& c
   counts.bounding_radius = caster.radius();
   counts.segment_ends.assign(cells.size(), 0);
   counts.escapes.assign(cells.size(), 0);
-  std::vector<CellPair> all;
   for (const ChunkResult& r : results) {
     counts.lines_hit += r.lines_hit;
     counts.segments += r.segments;
     counts.grazing += r.grazing;
     for (int cell : r.escapes) ++counts.escapes[cell];
-    all.insert(all.end(), r.pairs.begin(), r.pairs.end());
   }
-  results.clear();
-  // Equal pairs keep chunk order, so each pair's sum is added in a fixed order.
-  std::stable_sort(all.begin(), all.end(), [](const CellPair& a, const CellPair& b) {
-    return a.i != b.i ? a.i < b.i : a.j < b.j;
-  });
-  for (const CellPair& p : all) add_sorted(counts.pairs, p.i, p.j, p.segments, p.sum_log2_kernel);
+  if (!results.empty()) counts.pairs = reduce_pairs(results, 0, results.size());
   for (const CellPair& p : counts.pairs) {
     counts.segment_ends[p.i] += p.segments;
     counts.segment_ends[p.j] += p.segments;

@@ -71,8 +71,8 @@ class EmbreeScene {
   std::optional<SurfaceInteraction> intersect(const Ray& ray) const;
   // True if a primitive that blocks shadow rays lies on the segment t in (0, ray.tmax).
   bool occluded(const Ray& ray) const;
-  // Up to kPacketSize rays traced together (Embree's rtcIntersect16), for many independent
-  // queries that need only which primitive each ray meets (global lines).
+  // Up to kPacketSize rays traced together (an Embree ray stream, rtcIntersect1M), for many
+  // independent queries that need only which primitive each ray meets (global lines).
   static constexpr int kPacketSize = 16;
   void intersect_packet(std::span<const PacketRay> rays, std::span<PacketHit> hits) const;
   Bounds3 bounds() const;

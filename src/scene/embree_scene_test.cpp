@@ -43,6 +43,29 @@ void expect_vec_near(const Vec3& a, const Vec3& b, float eps = 1e-4f) {
   EXPECT_NEAR(a.z, b.z, eps);
 }
 
+// The packet query finds what intersect() finds, from each ray's tnear on.
+TEST(EmbreeScene, PacketQueriesAgreeWithSingleRays) {
+  std::vector<Primitive> world = {{triangle(), kMaterial, {}}, {sphere(), nullptr, {kLight}}};
+  EmbreeScene scene(std::move(world), {}, {});
+  std::vector<PacketRay> rays = {
+      {{0.25f, 0.25f, -2}, {0, 0, 1}, 0, kInfinity},  // the triangle at t = 2
+      {{0.25f, 0.25f, -2}, {0, 0, 1}, 2.5f, kInfinity},  // beyond it: the sphere
+      {{0.25f, 0.25f, -2}, {0, 0, 1}, 0, 1.5f},  // short of everything
+      {{5, 5, 5}, {1, 0, 0}, 0, kInfinity},  // away from everything
+  };
+  std::vector<PacketHit> hits(rays.size());
+  scene.intersect_packet(rays, hits);
+  EXPECT_EQ(hits[0].geometry, 0);
+  EXPECT_EQ(hits[0].primitive, 0);
+  EXPECT_NEAR(hits[0].t, 2, 1e-6);
+  EXPECT_EQ(hits[1].geometry, 1);
+  auto single = scene.intersect(Ray{{0.25f, 0.25f, 0.5f}, {0, 0, 1}});
+  ASSERT_TRUE(single);
+  EXPECT_NEAR(hits[1].t, single->t + 2.5f, 1e-4);
+  EXPECT_EQ(hits[2].geometry, -1);
+  EXPECT_EQ(hits[3].geometry, -1);
+}
+
 TEST(EmbreeScene, HitsTrianglesAndAnalyticShapes) {
   std::vector<Primitive> world = {{triangle(), kMaterial, {}}, {sphere(), nullptr, {kLight}}};
   EmbreeScene scene(std::move(world), {}, {});
