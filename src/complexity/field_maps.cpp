@@ -55,11 +55,14 @@ std::vector<FieldRange> write_field_maps(const FieldGrid& grid, const std::strin
     std::vector<float> big(size_t(W) * H);
     for (int y = 0; y < H; ++y)
       for (int x = 0; x < W; ++x) big[size_t(y) * W + x] = values[size_t(y / scale) * w + x / scale];
-    // The whole range, as the thesis' figures give it.
+    // The whole range is reported, as the thesis' figures give it; the colours end at
+    // mean + 3 sigma, so that the few points next to a surface (where I^c_p grows without
+    // bound as r -> 0) do not wash out the rest.
     HeatmapRange range =
         heatmap_range(values, HeatmapScale::clamp_at_sigma(std::numeric_limits<float>::infinity()));
-    Image picture = heatmap(big, W, H, HeatmapScale::fixed(range.min, range.max));
-    draw_contours(picture, big, W, H, range, kContourBands);
+    HeatmapRange shown = heatmap_range(values, HeatmapScale::clamp_at_sigma(3));
+    Image picture = heatmap(big, W, H, HeatmapScale::fixed(shown.min, shown.max));
+    draw_contours(picture, big, W, H, shown, kContourBands);
     for (int y = 0; y < H; ++y)
       for (int x = 0; x < W; ++x)
         if (!std::isfinite(big[size_t(y) * W + x])) picture.set_rgb(x, y, RGB(0.2f));

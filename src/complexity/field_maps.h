@@ -19,7 +19,8 @@ std::vector<std::string> field_names();
 std::vector<std::string> field_map_files(const std::string& prefix);
 
 // Writes prefix.exr and prefix.NAME.png (each under a temporary name, then renamed), every map
-// pixel `scale` x `scale` pixels, and returns each field's range. Points none of whose
+// pixel `scale` x `scale` pixels, the colour scale from the least value to mean + 3 sigma, and
+// returns each field's whole range. Points none of whose
 // directions met the scene have no value (NaN in the EXR, grey in the PNGs).
 std::vector<FieldRange> write_field_maps(const FieldGrid& grid, const std::string& prefix,
                                          int scale);
