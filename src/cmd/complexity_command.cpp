@@ -48,12 +48,6 @@ struct ComplexityArgs {
   ImportOptions import;
 };
 
-std::string rate(double per_second) {
-  if (per_second >= 1e6) return fmt::format("{:.2f} M", per_second / 1e6);
-  if (per_second >= 1e3) return fmt::format("{:.1f} k", per_second / 1e3);
-  return fmt::format("{:.0f} ", per_second);
-}
-
 void print_measures(const ComplexityArgs& args, const SceneComplexity& s) {
   const ChannelMeasures& m = s.channel;
   fmt::print("scene              {}\n", args.scene);
@@ -168,8 +162,8 @@ void print_summary(uint64_t lines, uint64_t segments, size_t cells, double secon
   fmt::print(stderr,
              "entropic complexity: {} lines, {} segments, {} cells in {:.2f} s: {}lines/s, "
              "{}segments/s{}\n",
-             lines, segments, cells, seconds, rate(double(lines) / seconds),
-             rate(double(segments) / seconds), json_file.empty() ? "" : " -> " + json_file);
+             lines, segments, cells, seconds, si_rate(double(lines) / seconds),
+             si_rate(double(segments) / seconds), json_file.empty() ? "" : " -> " + json_file);
 }
 
 int run_scene(const ComplexityArgs& args, const std::optional<Slice>& slice) {

@@ -11,6 +11,7 @@
 #include "parser/scene_builder.h"
 #include "builder/overrides.h"
 #include "cmd/import_options.h"
+#include "core/progress.h"
 
 namespace entropic {
 
@@ -36,12 +37,6 @@ struct RenderArgs {
   bool diffuse_only = false;
   ImportOptions import;  // for MGF scenes
 };
-
-std::string si_rate(double per_second) {
-  if (per_second >= 1e6) return fmt::format("{:.2f} M", per_second / 1e6);
-  if (per_second >= 1e3) return fmt::format("{:.1f} k", per_second / 1e3);
-  return fmt::format("{:.0f} ", per_second);
-}
 
 // "64 spp", or for an adaptive render the mean with its range and the criterion's share of the
 // time spent on pixels.

@@ -80,4 +80,10 @@ void ProgressReporter::done() {
   if (!quiet_ && last_print_ms_.load() > 0) print(total_, true);
 }
 
+std::string si_rate(double per_second) {
+  if (per_second >= 1e6) return fmt::format("{:.2f} M", per_second / 1e6);
+  if (per_second >= 1e3) return fmt::format("{:.1f} k", per_second / 1e3);
+  return fmt::format("{:.0f} ", per_second);
+}
+
 }  // namespace entropic

@@ -11,6 +11,9 @@ namespace entropic {
 
 class ProgressReporter;
 
+// A rate for a summary line: "1.71 M", "640.2 k" or "12 " (then the unit: "rays/s").
+std::string si_rate(double per_second);
+
 // A job that is part of a larger one (a render inside a regression suite): its progress also
 // moves `parent` by `share` units of the parent's work in all, in proportion.
 struct ProgressShare {
