@@ -116,6 +116,27 @@ TEST_F(Cli, AnimationComplexityOfAMovingCube) {
   EXPECT_NE(r.output.find("give either a SCENE or --animation"), std::string::npos) << r.output;
 }
 
+TEST_F(Cli, RegionComplexityOfAnInstance) {
+  std::string scene = write("inst.pbrt", "WorldBegin\nObjectBegin \"box\"\n" +
+                                              std::string(kCube).substr(11) +
+                                              "ObjectEnd\n"
+                                              "AttributeBegin Scale 4 4 4 ObjectInstance \"box\" AttributeEnd\n"
+                                              "ObjectBegin \"ball\"\nShape \"sphere\" \"float radius\" 0.5\nObjectEnd\n"
+                                              "AttributeBegin Translate 2 2 2 ObjectInstance \"ball\" AttributeEnd\n");
+  std::string json = (dir_ / "r.json").string();
+  Result r = run("complexity " + scene + " --quiet --lines 50000 --region ball --json " + json);
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("region             'ball': 128 cells"), std::string::npos) << r.output;
+  nlohmann::json j = nlohmann::json::parse(std::ifstream(json));
+  EXPECT_GT(j["region"]["IS"].get<double>(), j["region"]["IS_internal"].get<double>());
+  EXPECT_LT(j["region"]["IS"].get<double>(), j["IS"].get<double>());
+  r = run("complexity " + scene + " --quiet --lines 5000 --region nope");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.output.find("no surface comes from an ObjectInstance named 'nope'; the scene's "
+                          "instances: ball, box"),
+            std::string::npos) << r.output;
+}
+
 TEST_F(Cli, ComplexityOfAnOpenSceneWarnsAndStrictRefuses) {
   // The cube without its top (the last two triangles): lines leave through it.
   std::string text = kCube;

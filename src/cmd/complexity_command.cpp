@@ -1,12 +1,14 @@
 #include "cmd/complexity_command.h"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <tbb/global_control.h>
 
 #include <chrono>
 #include <cmath>
 #include <memory>
 #include <optional>
+#include <set>
 #include <string>
 
 #include "builder/build.h"
@@ -17,6 +19,7 @@
 #include "complexity/field_grid.h"
 #include "complexity/field_maps.h"
 #include "complexity/point_complexity.h"
+#include "complexity/region.h"
 #include "complexity/scene_complexity.h"
 #include "core/error.h"
 #include "core/file_path.h"
@@ -41,7 +44,7 @@ struct ComplexityArgs {
   std::vector<float> point;  // x y z, or empty
   std::vector<std::string> animation;  // frame files, or empty
   std::optional<uint64_t> rays;  // default: 10^5 at a --point, 10^4 a grid point
-  std::string slice, maps_prefix = "complexity";
+  std::string slice, maps_prefix = "complexity", region;
   int grid = 64;
   bool strict = false, quiet = false;
   std::optional<int> nthreads;
@@ -166,6 +169,33 @@ void print_summary(uint64_t lines, uint64_t segments, size_t cells, double secon
              si_rate(double(segments) / seconds), json_file.empty() ? "" : " -> " + json_file);
 }
 
+// The region of the cells meshed from the ObjectInstance(s) named `name`.
+RegionMeasurement measure_region(const Measured& m, const std::string& name,
+                                 const CellShares& shares) {
+  std::vector<bool> in(m.cells->size(), false);
+  std::set<std::string> names;
+  bool any = false;
+  for (size_t c = 0; c < m.cells->size(); ++c) {
+    const std::string& instance = m.patches->instance((*m.cells)[int(c)].patch);
+    if (!instance.empty()) names.insert(instance);
+    in[c] = (*m.cells)[int(c)].is_leaf() && instance == name;
+    any = any || in[c];
+  }
+  if (!any)
+    throw_error(m.loc, "--region: no surface comes from an ObjectInstance named '{}'; the "
+                "scene's instances: {}", name,
+                names.empty() ? std::string("none") : fmt::format("{}", fmt::join(names, ", ")));
+  RegionMeasurement r{name, region_complexity(m.counts, in, shares.a, shares.total_area)};
+  const RegionComplexity& c = r.measures;
+  fmt::print("region             '{}': {} cells, {:.2f}% of A_T\n", name, c.cells,
+             100 * c.area_share);
+  fmt::print("IS(s), IS(s,s)     {:.4f}, {:.4f} bits  (eqs. 3.43-3.44), cluster index {:.4f}\n",
+             c.is, c.is_internal, c.cluster_index);
+  fmt::print("IcS(s), IcS(s,s)   {:.4f}, {:.4f} bits  (eqs. 3.37-3.40), cluster index {:.4f}\n",
+             c.ic, c.ic_internal, c.ic_cluster_index);
+  return r;
+}
+
 int run_scene(const ComplexityArgs& args, const std::optional<Slice>& slice) {
   Measured m = measure_scene(args, args.scene, "global lines");
   const SceneComplexity& s = m.s;
@@ -185,9 +215,12 @@ int run_scene(const ComplexityArgs& args, const std::optional<Slice>& slice) {
                                  point->measures.lost, point->measures.rays));
     print_point(*point);
   }
+  std::optional<RegionMeasurement> region;
+  if (!args.region.empty()) region = measure_region(m, args.region, shares);
   std::optional<SliceMeasurement> maps;
   if (slice) maps = measure_slice(args, *slice, *m.patches, *m.cells, shares);
-  if (!args.json_file.empty()) write_text_file(args.json_file, complexity_json(s, point, maps));
+  if (!args.json_file.empty())
+    write_text_file(args.json_file, complexity_json(s, point, maps, region));
   print_summary(s.lines, s.segments, size_t(s.cells), m.seconds, args.json_file);
   return 0;
 }
@@ -247,8 +280,8 @@ int run_complexity(const ComplexityArgs& args) {
   }
   if (args.scene.empty() == args.animation.empty())
     throw_error(FileLoc{}, "give either a SCENE or --animation with its frames");
-  if (!args.animation.empty() && (!args.point.empty() || !args.slice.empty()))
-    throw_error(FileLoc{}, "--point and --slice measure one scene, not an --animation");
+  if (!args.animation.empty() && (!args.point.empty() || !args.slice.empty() || !args.region.empty()))
+    throw_error(FileLoc{}, "--point, --slice and --region measure one scene, not an --animation");
   if (args.lines < 1) throw_error(FileLoc{}, "--lines must be at least 1");
   if (args.subdivide < 0 || args.subdivide > kMaxSubdivisionLevels)
     throw_error(FileLoc{}, "--subdivide must be in 0..{}, got {}", kMaxSubdivisionLevels,
@@ -301,6 +334,8 @@ CLI::App* add_complexity_command(CLI::App& app, std::function<int()>& run) {
   cmd->add_option("--maps", args->maps_prefix,
                   "field map files: PREFIX.exr (a channel per field) and PREFIX.FIELD.png")
       ->capture_default_str();
+  cmd->add_option("--region", args->region,
+                  "region complexity and cluster index of the surfaces of ObjectInstance NAME");
   cmd->add_option("--json", args->json_file, "also write the measures to this JSON file");
   cmd->add_flag("--strict", args->strict,
                 "refuse a scene that is not closed (more than 0.1% of line ends escape)");

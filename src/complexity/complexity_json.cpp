@@ -2,6 +2,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cmath>
+
 namespace entropic {
 
 namespace {
@@ -44,7 +46,8 @@ std::string animation_json(const AnimationMeasurement& a) {
 }
 
 std::string complexity_json(const SceneComplexity& s, const std::optional<PointMeasurement>& point,
-                            const std::optional<SliceMeasurement>& slice) {
+                            const std::optional<SliceMeasurement>& slice,
+                            const std::optional<RegionMeasurement>& region) {
   nlohmann::ordered_json j = scene_json(s);
   if (point) {
     const PointComplexity& p = point->measures;
@@ -57,6 +60,16 @@ std::string complexity_json(const SceneComplexity& s, const std::optional<PointM
                   {"Icp_orientation", p.orientation},
                   {"rays", p.rays},
                   {"lost", p.lost}};
+  }
+  if (region) {
+    const RegionComplexity& r = region->measures;
+    // An isolated region's cluster index is infinite, which JSON cannot hold: null.
+    auto finite = [](double v) { return std::isfinite(v) ? nlohmann::ordered_json(v) : nullptr; };
+    j["region"] = {{"name", region->name},          {"cells", r.cells},
+                   {"area_share", r.area_share},    {"IS", r.is},
+                   {"IS_internal", r.is_internal},  {"cluster_index", finite(r.cluster_index)},
+                   {"IcS", r.ic},                   {"IcS_internal", r.ic_internal},
+                   {"IcS_cluster_index", finite(r.ic_cluster_index)}};
   }
   if (slice) {
     nlohmann::ordered_json ranges;

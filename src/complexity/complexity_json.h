@@ -7,6 +7,7 @@
 #include "complexity/animation.h"
 #include "complexity/field_maps.h"
 #include "complexity/point_complexity.h"
+#include "complexity/region.h"
 #include "complexity/scene_complexity.h"
 
 namespace entropic {
@@ -33,10 +34,16 @@ struct AnimationMeasurement {
   double complexity = 0, euclidean = 0;  // C_a and D_e of the sequence
 };
 
+struct RegionMeasurement {
+  std::string name;
+  RegionComplexity measures;
+};
+
 std::string animation_json(const AnimationMeasurement& a);
 
 std::string complexity_json(const SceneComplexity& s,
                             const std::optional<PointMeasurement>& point = std::nullopt,
-                            const std::optional<SliceMeasurement>& slice = std::nullopt);
+                            const std::optional<SliceMeasurement>& slice = std::nullopt,
+                            const std::optional<RegionMeasurement>& region = std::nullopt);
 
 }  // namespace entropic

@@ -126,6 +126,7 @@ struct EmbreeScene::Impl {
   struct Placement {
     const Definition* definition;
     Transform instance_to_world;
+    std::string name;  // the ObjectInstance's
   };
 
   RTCDevice device = nullptr;
@@ -282,7 +283,7 @@ EmbreeScene::EmbreeScene(std::vector<Primitive> world,
     if (it == s.definitions.end())
       throw std::runtime_error(fmt::format("object instance of undefined object '{}'", p.name));
     unsigned id = unsigned(s.world_primitives.size() + s.placements.size());
-    s.placements.push_back({&it->second, p.instance_to_world});
+    s.placements.push_back({&it->second, p.instance_to_world, p.name});
     if (!it->second.primitives.empty()) s.attach_instance(it->second, p.instance_to_world, id);
   }
   rtcCommitScene(s.world);
@@ -416,10 +417,10 @@ Bounds3 EmbreeScene::bounds() const { return impl_->bounds; }
 
 std::vector<PlacedPrimitive> EmbreeScene::placed_primitives() const {
   std::vector<PlacedPrimitive> placed;
-  for (const Primitive& p : impl_->world_primitives) placed.push_back({&p, Transform()});
+  for (const Primitive& p : impl_->world_primitives) placed.push_back({&p, Transform(), {}});
   for (const Impl::Placement& placement : impl_->placements)
     for (const Primitive& p : placement.definition->primitives)
-      placed.push_back({&p, placement.instance_to_world});
+      placed.push_back({&p, placement.instance_to_world, placement.name});
   return placed;
 }
 

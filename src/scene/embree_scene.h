@@ -48,7 +48,8 @@ struct PacketHit {
 // A primitive with where it sits: instanced ones are in instance space.
 struct PlacedPrimitive {
   const Primitive* primitive;
-  Transform to_world;  // identity for world primitives
+  Transform to_world;    // identity for world primitives
+  std::string instance;  // the ObjectInstance it belongs to; empty for world primitives
 };
 
 struct InstancePlacement {
