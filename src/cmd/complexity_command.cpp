@@ -118,7 +118,13 @@ struct Measured {
   double seconds = 0;  // casting the lines
 };
 
-Measured measure_scene(const ComplexityArgs& args, const std::string& path, const char* title) {
+// The surfaces (cells) of the region: those meshed from the ObjectInstance(s) named `name`.
+// Checked before any line is cast.
+std::vector<bool> region_cells(const Measured& m, const std::string& name);
+
+// `check` sees the scene's cells before the lines are cast (and may refuse them).
+Measured measure_scene(const ComplexityArgs& args, const std::string& path, const char* title,
+                       const std::function<void(const Measured&)>& check = {}) {
   Measured m;
   m.path = path;
   m.loc = FileLoc{source_file(path)};
@@ -133,6 +139,7 @@ Measured measure_scene(const ComplexityArgs& args, const std::string& path, cons
   if (m.patches->patches().empty())
     throw_error(m.loc, "the scene has no surfaces: scene complexity needs geometry");
   m.cells = std::make_unique<ElementTree>(uniform_cells(m.patches->patches(), args.subdivide));
+  if (check) check(m);
 
   auto t0 = std::chrono::steady_clock::now();
   ProgressReporter progress((long long)args.lines, title, args.quiet);
@@ -169,9 +176,7 @@ void print_summary(uint64_t lines, uint64_t segments, size_t cells, double secon
              si_rate(double(segments) / seconds), json_file.empty() ? "" : " -> " + json_file);
 }
 
-// The region of the cells meshed from the ObjectInstance(s) named `name`.
-RegionMeasurement measure_region(const Measured& m, const std::string& name,
-                                 const CellShares& shares) {
+std::vector<bool> region_cells(const Measured& m, const std::string& name) {
   std::vector<bool> in(m.cells->size(), false);
   std::set<std::string> names;
   bool any = false;
@@ -185,7 +190,13 @@ RegionMeasurement measure_region(const Measured& m, const std::string& name,
     throw_error(m.loc, "--region: no surface comes from an ObjectInstance named '{}'; the "
                 "scene's instances: {}", name,
                 names.empty() ? std::string("none") : fmt::format("{}", fmt::join(names, ", ")));
-  RegionMeasurement r{name, region_complexity(m.counts, in, shares.a, shares.total_area)};
+  return in;
+}
+
+RegionMeasurement measure_region(const Measured& m, const std::string& name,
+                                 const CellShares& shares) {
+  RegionMeasurement r{name, region_complexity(m.counts, region_cells(m, name), shares.a,
+                                              shares.total_area)};
   const RegionComplexity& c = r.measures;
   fmt::print("region             '{}': {} cells, {:.2f}% of A_T\n", name, c.cells,
              100 * c.area_share);
@@ -197,7 +208,9 @@ RegionMeasurement measure_region(const Measured& m, const std::string& name,
 }
 
 int run_scene(const ComplexityArgs& args, const std::optional<Slice>& slice) {
-  Measured m = measure_scene(args, args.scene, "global lines");
+  Measured m = measure_scene(args, args.scene, "global lines", [&](const Measured& loaded) {
+    if (!args.region.empty()) region_cells(loaded, args.region);
+  });
   const SceneComplexity& s = m.s;
   print_measures(args, s);
   std::optional<PointMeasurement> point;
