@@ -1,5 +1,6 @@
 #include "radiosity/patches.h"
 
+#include <algorithm>
 #include <set>
 
 #include "core/error.h"
@@ -69,6 +70,8 @@ struct SurfaceResponse {
 // and warns once per material about what radiosity approximates.
 class ResponseReader {
  public:
+  explicit ResponseReader(bool warn) : warn_(warn) {}
+
   // Whether radiosity can mesh the material (it has a BSDF: not "interface").
   static bool meshable(const Material* material) { return material && material->has_bsdf(); }
 
@@ -92,7 +95,7 @@ class ResponseReader {
     r.rho_back *= inv;
     r.e_front *= inv;
     r.e_back *= inv;
-    check_material(primitive, points.front(), front);
+    if (warn_) check_material(primitive, points.front(), front);
     return r;
   }
 
@@ -142,6 +145,7 @@ class ResponseReader {
     return s.empty() ? "no lobe" : s;
   }
 
+  bool warn_;
   ScratchBuffer scratch_;
   std::set<const Material*> warned_;  // one warning per material
 };
@@ -232,11 +236,17 @@ std::array<float, 2> Patch::coordinates(const Point3& p) const {
   return {a, b};
 }
 
-PatchScene::PatchScene(const Scene& scene, const PatchOptions& options) {
-  ResponseReader reader;
+PatchScene::PatchScene(const Scene& scene, const PatchOptions& options)
+    : all_two_sided_(options.all_two_sided) {
+  ResponseReader reader(options.material_warnings);
   float scale = std::max(1e-6f, length(scene.bounds().max - scene.bounds().min));
   for (const PlacedPrimitive& placed : scene.geometry->placed_primitives()) {
     if (placed.primitive->geometry->primitive_count() == 0) continue;
+    if (placed.instance != instance_names_[current_instance_]) {
+      auto known = std::find(instance_names_.begin(), instance_names_.end(), placed.instance);
+      current_instance_ = int(known - instance_names_.begin());
+      if (known == instance_names_.end()) instance_names_.push_back(placed.instance);
+    }
     if (!ResponseReader::meshable(placed.primitive->material)) {
       ++stats_.pass_through;
       continue;
@@ -350,6 +360,7 @@ PatchScene::~PatchScene() = default;
 
 void PatchScene::add_polygon(const std::array<Point3, 4>& corners, int count,
                              const SurfaceResponse& response, bool one_sided) {
+  one_sided = one_sided && !all_two_sided_;
   float area = polygon_area(corners, count);
   if (!(area > 0)) {
     ++stats_.zero_area;
@@ -366,6 +377,7 @@ void PatchScene::add_polygon(const std::array<Point3, 4>& corners, int count,
   int index = int(patches_.size());
   patches_.push_back(front);
   one_sided_.push_back(one_sided);
+  instance_of_.push_back(current_instance_);
   total_area_ += area;
   if (one_sided) return;
   Patch back = front;
@@ -378,6 +390,7 @@ void PatchScene::add_polygon(const std::array<Point3, 4>& corners, int count,
   patches_[index].twin = index + 1;
   patches_.push_back(back);
   one_sided_.push_back(true);  // only fronts are meshed; see build_geometry
+  instance_of_.push_back(current_instance_);
   total_area_ += area;
 }
 
@@ -422,6 +435,19 @@ std::optional<PatchHit> PatchScene::intersect(const Ray& ray) const {
     patch = patches_[patch].twin;
   }
   return PatchHit{patch, si->p, si->t};
+}
+
+void PatchScene::intersect_packet(std::span<const PacketRay> rays,
+                                  std::span<PatchHit> hits) const {
+  std::array<PacketHit, EmbreeScene::kPacketSize> found;
+  geometry_->intersect_packet(rays, found);
+  for (size_t i = 0; i < rays.size(); ++i) {
+    hits[i] = PatchHit{};
+    if (found[i].geometry < 0) continue;
+    int patch = patch_of_triangle_[found[i].geometry][found[i].primitive];
+    if (dot(rays[i].d, patches_[patch].normal) > 0) patch = patches_[patch].twin;
+    hits[i] = PatchHit{patch, rays[i].o + rays[i].d * found[i].t, found[i].t};
+  }
 }
 
 bool PatchScene::occluded(const Point3& a, const Normal3& na, const Point3& b,

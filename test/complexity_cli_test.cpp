@@ -1,0 +1,172 @@
+// `entropic complexity` as a user runs it: the measures, the JSON file, and refusals.
+#include <gtest/gtest.h>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <fstream>
+
+#include "cli_helpers.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using entropic::test::Cli;
+using entropic::test::Result;
+using entropic::test::run;
+
+// The inside of the unit cube: six faces, twelve triangles.
+const char* kCube = R"(WorldBegin
+Shape "trianglemesh" "point3 P" [0 0 0 1 0 0 1 1 0 0 1 0  0 0 1 1 0 1 1 1 1 0 1 1]
+  "integer indices" [0 1 2 0 2 3  4 6 5 4 7 6  0 4 5 0 5 1  3 2 6 3 6 7  0 3 7 0 7 4  1 5 6 1 6 2]
+)";
+
+TEST_F(Cli, ComplexityOfTheCubeGoesToStdoutAndJson) {
+  std::string scene = write("cube.pbrt", kCube), json = (dir_ / "m.json").string();
+  Result r = run("complexity " + scene + " --lines 200000 --seed 3 --json " + json);
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("cells              6 (the scene's patches), A_T = 6"), std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("entropic complexity: 200000 lines"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("segments/s"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("warning"), std::string::npos) << r.output;  // closed
+  nlohmann::json j = nlohmann::json::parse(std::ifstream(json));
+  EXPECT_NEAR(j["HP"].get<double>(), std::log2(6.0), 1e-3);
+  EXPECT_NEAR(j["IS"].get<double>(), 0.2630, 2e-3);  // channel_test's hand value
+  EXPECT_NEAR(j["HJ"].get<double>(), j["HP"].get<double>() + j["HS"].get<double>(), 1e-9);
+  EXPECT_EQ(j["lines"].get<int>(), 200000);
+  for (const auto& entry : fs::directory_iterator(dir_))  // no temporary left behind
+    EXPECT_EQ(entry.path().string().find(".tmp-"), std::string::npos) << entry.path();
+
+  // The numbers do not depend on the thread count.
+  std::string one = (dir_ / "one.json").string();
+  r = run("complexity " + scene + " --quiet --lines 200000 --seed 3 --nthreads 1 --json " + one);
+  ASSERT_EQ(r.status, 0) << r.output;
+  std::ifstream a(json), b(one);
+  EXPECT_EQ(std::string(std::istreambuf_iterator<char>(a), {}),
+            std::string(std::istreambuf_iterator<char>(b), {}));
+}
+
+TEST_F(Cli, PointComplexityAtTheCubesCentre) {
+  std::string scene = write("cube.pbrt", kCube), json = (dir_ / "p.json").string();
+  Result r = run("complexity " + scene + " --quiet --lines 50000 --point 0.5 0.5 0.5 --rays 50000 "
+                 "--json " + json);
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("point              (0.5, 0.5, 0.5), 50000 directions, 0 lost"),
+            std::string::npos) << r.output;
+  nlohmann::json j = nlohmann::json::parse(std::ifstream(json));
+  EXPECT_NEAR(j["point"]["Hc"].get<double>(), std::log2(6.0), 1e-12);  // equal areas
+  EXPECT_NEAR(j["point"]["Icp"].get<double>(), 0.103, 0.02);  // point_complexity_test
+  r = run("complexity " + scene + " --quiet --lines 50000 --point 3 3 3");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.output.find("no direction from (3, 3, 3) meets the scene's inner surfaces"),
+            std::string::npos) << r.output;
+}
+
+TEST_F(Cli, FieldMapsOfTheCube) {
+  std::string scene = write("cube.pbrt", kCube), prefix = (dir_ / "maps").string();
+  Result r = run("complexity " + scene + " --quiet --lines 20000 --slice z=0.5 --grid 8 "
+                 "--rays 500 --maps " + prefix);
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("field maps         z=0.5, 8x8 points, 500 directions each"),
+            std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("Hc               [2.585, 2.585]"), std::string::npos) << r.output;
+  for (const char* f : {".exr", ".Hp.png", ".Ip.png", ".Hc.png", ".Icp.png", ".Icp_distance.png",
+                        ".Icp_orientation.png"})
+    EXPECT_TRUE(fs::exists(prefix + f)) << f;
+  r = run("complexity " + scene + " --slice q=1");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.output.find("error: --slice: slice 'q=1' is not AXIS=VALUE"), std::string::npos)
+      << r.output;
+}
+
+// A unit cube inside the 2 x 2 x 2 room, at x offset `x`.
+std::string room_with_cube(float x) {
+  return fmt::format(R"(WorldBegin
+AttributeBegin
+Scale 2 2 2
+{}AttributeEnd
+AttributeBegin
+Translate {} 0.7 0.7
+Scale 0.5 0.5 0.5
+{}AttributeEnd
+)", std::string(kCube).substr(11), x, std::string(kCube).substr(11));
+}
+
+TEST_F(Cli, AnimationComplexityOfAMovingCube) {
+  std::string a = write("a.pbrt", room_with_cube(0.2f)), b = write("b.pbrt", room_with_cube(0.7f));
+  std::string json = (dir_ / "anim.json").string();
+  Result r = run("complexity --quiet --lines 50000 --animation " + a + " " + b + " " + b +
+                 " --json " + json);
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("frames 2-3: Ca 0.0000, De 0.0000"), std::string::npos) << r.output;
+  nlohmann::json j = nlohmann::json::parse(std::ifstream(json));
+  ASSERT_EQ(j["frames"].size(), 3u);
+  double moved = j["pairs"][0]["Ca"].get<double>();
+  EXPECT_GT(moved, 0);
+  EXPECT_EQ(j["pairs"][1]["Ca"].get<double>(), 0);  // the same lines through the same frame
+  EXPECT_DOUBLE_EQ(j["Ca"].get<double>(), moved);    // eq. 3.34: the sum over consecutive pairs
+  r = run("complexity --quiet --lines 5000 --animation " + a + " " + write("c.pbrt", kCube));
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.output.find("an animation's frames must have the same patches"), std::string::npos)
+      << r.output;
+  r = run("complexity " + a + " --animation " + a + " " + b);
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.output.find("give either a SCENE or --animation"), std::string::npos) << r.output;
+}
+
+TEST_F(Cli, RegionComplexityOfAnInstance) {
+  std::string scene = write("inst.pbrt", "WorldBegin\nObjectBegin \"box\"\n" +
+                                              std::string(kCube).substr(11) +
+                                              "ObjectEnd\n"
+                                              "AttributeBegin Scale 4 4 4 ObjectInstance \"box\" AttributeEnd\n"
+                                              "ObjectBegin \"ball\"\nShape \"sphere\" \"float radius\" 0.5\nObjectEnd\n"
+                                              "AttributeBegin Translate 2 2 2 ObjectInstance \"ball\" AttributeEnd\n");
+  std::string json = (dir_ / "r.json").string();
+  Result r = run("complexity " + scene + " --quiet --lines 50000 --region ball --json " + json);
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("region             'ball': 128 cells"), std::string::npos) << r.output;
+  nlohmann::json j = nlohmann::json::parse(std::ifstream(json));
+  EXPECT_GT(j["region"]["IS"].get<double>(), j["region"]["IS_internal"].get<double>());
+  EXPECT_LT(j["region"]["IS"].get<double>(), j["IS"].get<double>());
+  r = run("complexity " + scene + " --quiet --lines 5000 --region nope");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.output.find("no surface comes from an ObjectInstance named 'nope'; the scene's "
+                          "instances: ball, box"),
+            std::string::npos) << r.output;
+}
+
+TEST_F(Cli, ComplexityOfAnOpenSceneWarnsAndStrictRefuses) {
+  // The cube without its top (the last two triangles): lines leave through it.
+  std::string text = kCube;
+  text.replace(text.find("  1 5 6 1 6 2"), 13, "");
+  std::string scene = write("open.pbrt", text), json = (dir_ / "open.json").string();
+  Result r = run("complexity " + scene + " --quiet --lines 20000");
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find(scene + ": warning: "), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("the scene is not closed"), std::string::npos) << r.output;
+  r = run("complexity " + scene + " --quiet --lines 20000 --strict --json " + json);
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.output.find(scene + ": error: "), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("(--strict)"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(json));
+}
+
+TEST_F(Cli, ComplexityOfAnEmptySceneIsAnError) {
+  std::string scene = write("empty.pbrt", "WorldBegin\n");
+  Result r = run("complexity " + scene + " --quiet");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.output.find(scene + ": error: the scene has no surfaces"), std::string::npos)
+      << r.output;
+  r = run("complexity " + write("cube.pbrt", kCube) + " --subdivide 9");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.output.find("error: --subdivide must be in 0..8, got 9"), std::string::npos)
+      << r.output;
+  r = run("complexity " + write("cube.pbrt", kCube) + " --json /nonexistent/m.json");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.output.find("the folder '/nonexistent' does not exist"), std::string::npos)
+      << r.output;
+}
+
+}  // namespace
