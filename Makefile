@@ -66,12 +66,15 @@ fuzz: fuzz-configure
 
 # CI's sanitizer pass (README "Sanitizers and CI"): in build-fuzz/, under ASan, LSan and UBSan,
 # the unit tests of CI_SANITIZED_MODULES, the bad-input suite run with a sanitized entropic, and
-# every fuzz target's seed corpus replayed (every scene, mesh, image and bad-input file under
-# scenes/, test/ and fuzz/seeds/) without mutation, so that the pass is deterministic. Mutation
-# fuzzing is `make fuzz`: a new finding would make CI red by chance, not by a change.
+# a smoke run of every fuzz target: its seed corpus (every scene, mesh, image and bad-input file
+# under scenes/, test/ and fuzz/seeds/) replayed, then mutated from a fixed seed for a fixed
+# number of executions (about 20 s each on one core; the image reader is 100 times slower an
+# input), so that the same code always meets the same inputs. Longer fuzzing is `make fuzz`.
 sanitize-ci: fuzz-configure
 	$(SANITIZER_ENV) cmake --build $(FUZZ_DIR) -j $(JOBS) --target $(FUZZ_TARGETS) \
 	  $(addprefix test_,$(CI_SANITIZED_MODULES)) entropic test_bad_input
 	cd $(FUZZ_DIR) && $(SANITIZER_ENV) ctest --output-on-failure -j $(JOBS) \
 	  -L '^($(subst $(space),|,$(CI_SANITIZED_MODULES) bad-input))$$'
-	REPLAY_ONLY="$(patsubst fuzz_%,%,$(FUZZ_TARGETS))" bash scripts/run-fuzzers.sh $(FUZZ_DIR) 0
+	FUZZ_SEED=1 TARGETS="pbrt_parser ply_reader" bash scripts/run-fuzzers.sh $(FUZZ_DIR) 600 200000
+	FUZZ_SEED=1 TARGETS="mgf_reader diff_metrics" bash scripts/run-fuzzers.sh $(FUZZ_DIR) 600 20000
+	FUZZ_SEED=1 TARGETS=image_reader bash scripts/run-fuzzers.sh $(FUZZ_DIR) 600 3000

@@ -6,8 +6,7 @@
 # once, so each run also replays all the files the corpora hold. Prints one line per target
 # with its executions. TARGETS (space-separated names, default all) picks targets; FUZZ_SEED
 # (default 0: a new random seed each run) fixes libFuzzer's seed, so that a run can be repeated
-# with the same inputs. Targets named in REPLAY_ONLY only replay their corpus (no
-# mutation).
+# with the same inputs.
 # Usage: scripts/run-fuzzers.sh BUILD SECONDS [RUNS]
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
@@ -58,18 +57,12 @@ for target in ${TARGETS:-pbrt_parser mgf_reader ply_reader image_reader diff_met
     mgf_reader) dict=(-dict="$root/fuzz/mgf.dict") ;;
     ply_reader) dict=(-dict="$root/fuzz/ply.dict") ;;
   esac
-  target_runs="$runs"
-  case " ${REPLAY_ONLY:-} " in *" $target "*) target_runs=0 ;; esac
   log="$build/fuzz_$target.log"
   "$build/fuzz_$target" "$build/corpus/$target" "${dict[@]}" -max_total_time="$seconds" \
-    -runs="$target_runs" -seed="${FUZZ_SEED:-0}" -timeout=1 -rss_limit_mb=2048 -print_final_stats=1 \
+    -runs="$runs" -seed="${FUZZ_SEED:-0}" -timeout=1 -rss_limit_mb=2048 -print_final_stats=1 \
     -artifact_prefix="$build/$target-" \
     > "$log" 2>&1 || { tail -40 "$log"; echo "fuzz_$target: FAILED (log: $log)"; exit 1; }
   executions=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log")
   time=$(sed -n 's/^Done [0-9]* runs in \([0-9]*\) second.*/\1/p' "$log")
-  if [ "$target_runs" = 0 ]; then
-    echo "fuzz_$target: its corpus replayed, $executions inputs, no crash, hang or out-of-memory"
-  else
-    echo "fuzz_$target: $executions executions in ${time:-$seconds} s, no crash, hang or out-of-memory"
-  fi
+  echo "fuzz_$target: $executions executions in ${time:-$seconds} s, no crash, hang or out-of-memory"
 done
