@@ -7,6 +7,7 @@
 #include "core/rng.h"
 #include "core/sampling.h"
 #include "integrators/light_sample.h"
+#include "integrators/path_settings.h"
 #include "integrators/ray_integrator.h"
 #include "lights/light_sampler.h"
 #include "scene/scene.h"
@@ -105,12 +106,7 @@ RGB PathIntegrator::Li(const Scene& scene, const Ray& camera_ray, Sampler& sampl
     ray = si->spawn_ray(bs->wi);
 
     // Russian roulette on the throughput without the radiance scaling of refraction.
-    RGB rr_beta = beta * eta_scale;
-    if (rr_beta.max_component() < 1 && depth > 1) {
-      float q = std::max(0.0f, 1 - rr_beta.max_component());
-      if (sampler.get_1d() < q) break;
-      beta = beta / (1 - q);
-    }
+    if (!survives_russian_roulette(beta * eta_scale, depth, sampler, beta)) break;
     if (beta.is_black()) break;
   }
   return L;
@@ -120,21 +116,10 @@ const Registrar kRegistrar(
     integrator_registry(),
     PluginInfo{"", "path",
                "Path tracing with next-event estimation, MIS and Russian roulette",
-               {{"maxdepth", "integer", "5", "maximum number of scattering events"},
-                {"lightsampler", "string", "bvh",
-                 "how lights are chosen: uniform, power, or bvh (entropic: same as power)"},
-                {"regularize", "bool", "false",
-                 "roughen near-specular BSDFs after the first non-specular bounce (biased; "
-                 "finds caustics of point lights)"}}},
+               path_tracer_params()},
     [](const ParamDict& params, const IntegratorContext&) -> std::shared_ptr<Integrator> {
-      int max_depth = params.get_int("maxdepth", 5);
-      if (max_depth < 0) throw_error(params.find("maxdepth")->loc, "'maxdepth' must be >= 0");
-      std::string ls = params.get_string("lightsampler", "bvh");
-      if (ls != "uniform" && ls != "power" && ls != "bvh")
-        throw_error(params.find("lightsampler")->loc,
-                    "unknown light sampler '{}'; valid: uniform, power, bvh", ls);
-      bool regularize = params.get_bool("regularize", false);
-      return std::make_shared<PathIntegrator>(max_depth, ls, regularize);
+      PathSettings s = read_path_settings(params);
+      return std::make_shared<PathIntegrator>(s.max_depth, s.light_sampler, s.regularize);
     });
 
 }  // namespace
