@@ -29,9 +29,13 @@ seed() {  # seed TARGET EXTENSION...
     done < <(find "$root/scenes" "$root/test" -name "*.$ext" -size -200k -print0)
   done
 }
-seed pbrt_parser pbrt
-seed mgf_reader mgf
-seed ply_reader ply
+targets="${TARGETS:-pbrt_parser mgf_reader ply_reader image_reader diff_metrics}"
+# Whether TARGET runs this time: only its corpus is seeded (CI calls the script once per group).
+wanted() { case " $targets " in *" $1 "*) return 0 ;; esac; return 1; }
+
+if wanted pbrt_parser; then seed pbrt_parser pbrt; fi
+if wanted mgf_reader; then seed mgf_reader mgf; fi
+if wanted ply_reader; then seed ply_reader ply; fi
 # fuzz_image_reader takes its extension from the first byte (an index into its list). Its seeds
 # are small files (fuzz/seeds/image has one per format and encoding): decoding a 200-kilobyte
 # reference image under the sanitizers takes tens of milliseconds an input.
@@ -46,11 +50,11 @@ seed_images() {
     index=$((index + 1))
   done
 }
-seed_images
-seed diff_metrics exr
+if wanted image_reader; then seed_images; fi
+if wanted diff_metrics; then seed diff_metrics exr; fi
 
 export LSAN_OPTIONS="suppressions=$root/fuzz/lsan.supp${LSAN_OPTIONS:+:$LSAN_OPTIONS}"
-for target in ${TARGETS:-pbrt_parser mgf_reader ply_reader image_reader diff_metrics}; do
+for target in $targets; do
   dict=()
   case "$target" in
     pbrt_parser) dict=(-dict="$root/fuzz/pbrt.dict") ;;
