@@ -4,7 +4,6 @@
 #include <tbb/parallel_invoke.h>
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 
 #include "complexity/cells.h"
@@ -18,7 +17,6 @@ namespace {
 
 // Lines per chunk: each chunk draws from its own generator, seeded by (seed, chunk index).
 constexpr uint64_t kChunkLines = 4096;
-constexpr int kPacket = EmbreeScene::kPacketSize;
 
 struct Segment {
   uint64_t key;  // (i << 32) | j with i <= j
@@ -41,14 +39,13 @@ void add_sorted(std::vector<CellPair>& pairs, int i, int j, uint64_t n, double s
 }
 
 // Where a line is along its way through the scene.
-struct Lane {
-  PacketRay ray;
+struct LineWalk {
   bool hit_before = false;
   // The side the line leaves its last hit from (a cell, -1 if that side does not exist), with
-  // the hit's distance along the line and that side's normal.
+  // the hit's distance along the line and |cos| there.
   int leaving_cell = -1;
-  float leaving_t = 0;
-  Normal3 leaving_normal;
+  float leaving_t = 0, leaving_cosine = 0;
+  float next_t = 0;  // crossings before this are the last one again (see step_)
 };
 
 class LineCaster {
@@ -67,13 +64,15 @@ class LineCaster {
   ChunkResult run(uint64_t seed, uint64_t chunk, uint64_t lines) const {
     PCG32 rng(hash_values({seed, chunk}), 0x2d5b0a6bd1f3c9e7ULL);
     ChunkResult result;
-    std::vector<Segment> segments;
-    segments.reserve(2 * lines);
-    for (uint64_t first = 0; first < lines; first += kPacket) {
-      int count = int(std::min<uint64_t>(kPacket, lines - first));
-      std::array<Lane, kPacket> lanes;
-      for (int k = 0; k < count; ++k) lanes[k].ray = random_chord(rng);
-      trace(lanes, count, &segments, &result);
+    // Kept between chunks: a new buffer of this size a chunk was page faults each time.
+    thread_local std::vector<Segment> segments;
+    thread_local std::vector<Crossing> crossings;
+    segments.clear();
+    for (uint64_t k = 0; k < lines; ++k) {
+      // One traversal finds every crossing: a closest-hit query restarted after each hit
+      // walked Embree's tree from the root again for every segment.
+      scene_.crossings(random_chord(rng), &crossings);
+      follow(crossings, &segments, &result);
     }
     std::stable_sort(segments.begin(), segments.end(),
                      [](const Segment& a, const Segment& b) { return a.key < b.key; });
@@ -96,60 +95,39 @@ class LineCaster {
     return PacketRay{o, d, 0, 2 * radius_};
   }
 
-  // Follows `count` lanes until each has left the scene.
-  void trace(std::array<Lane, kPacket>& lanes, int count, std::vector<Segment>* segments,
-             ChunkResult* result) const {
-    std::array<int, kPacket> active;
-    for (int k = 0; k < count; ++k) active[k] = k;
-    int remaining = count;
-    std::array<PacketRay, kPacket> rays;
-    std::array<PatchHit, kPacket> hits;
-    while (remaining > 0) {
-      for (int k = 0; k < remaining; ++k) rays[k] = lanes[active[k]].ray;
-      scene_.intersect_packet(std::span(rays.data(), size_t(remaining)),
-                              std::span(hits.data(), size_t(remaining)));
-      int still = 0;
-      for (int k = 0; k < remaining; ++k) {
-        Lane& lane = lanes[active[k]];
-        if (hits[k].patch < 0) {
-          // The half-line after the last hit leaves the scene.
-          if (lane.hit_before && lane.leaving_cell >= 0) result->escapes.push_back(lane.leaving_cell);
-          continue;
-        }
-        arrive(lane, hits[k], segments, result);
-        active[still++] = active[k];
-      }
-      remaining = still;
-    }
+  // The segments of a line from its crossings in order along it.
+  void follow(const std::vector<Crossing>& crossings, std::vector<Segment>* segments,
+              ChunkResult* result) const {
+    LineWalk walk;
+    for (const Crossing& c : crossings)
+      if (c.t >= walk.next_t) arrive(walk, c, segments, result);
+    // The half-line after the last hit leaves the scene.
+    if (walk.hit_before && walk.leaving_cell >= 0) result->escapes.push_back(walk.leaving_cell);
   }
 
-  void arrive(Lane& lane, const PatchHit& hit, std::vector<Segment>* segments,
+  void arrive(LineWalk& walk, const Crossing& c, std::vector<Segment>* segments,
               ChunkResult* result) const {
-    const std::vector<Patch>& patches = scene_.patches();
-    const Patch& arrival = patches[hit.patch];  // the side facing where the line came from
-    int arrival_cell = cell_at(cells_, hit.patch, hit.p);
-    if (!lane.hit_before) {
+    int arrival_cell = cell_at(cells_, c.arrival, c.p);
+    if (!walk.hit_before) {
       ++result->lines_hit;
       result->escapes.push_back(arrival_cell);  // the half-line before the first hit
-    } else if (lane.leaving_cell >= 0) {
-      float cx = std::abs(dot(lane.ray.d, lane.leaving_normal));
-      float cy = std::abs(dot(lane.ray.d, arrival.normal));
+    } else if (walk.leaving_cell >= 0) {
+      float cx = walk.leaving_cosine, cy = c.cosine;
       if (cx < kMinCosine || cy < kMinCosine) ++result->grazing;
       cx = std::max(cx, kMinCosine);
       cy = std::max(cy, kMinCosine);
-      double r = std::max(double(hit.t) - lane.leaving_t, double(step_));
+      double r = std::max(double(c.t) - walk.leaving_t, double(step_));
       // Eq. 2.23: F(x <-> y) = cos(theta_x) cos(theta_y) / (pi r^2), V = 1 along a segment.
       double kernel = double(cx) * cy / (kPi * r * r);
-      int i = std::min(lane.leaving_cell, arrival_cell), j = std::max(lane.leaving_cell, arrival_cell);
+      int i = std::min(walk.leaving_cell, arrival_cell), j = std::max(walk.leaving_cell, arrival_cell);
       segments->push_back({(uint64_t(i) << 32) | uint64_t(j), std::log2(kernel)});
       ++result->segments;
     }
-    lane.hit_before = true;
-    int leaving = arrival.twin;  // the other side of the same polygon
-    lane.leaving_cell = leaving >= 0 ? cell_at(cells_, leaving, hit.p) : -1;
-    lane.leaving_t = hit.t;
-    lane.leaving_normal = leaving >= 0 ? patches[leaving].normal : Normal3();
-    lane.ray.tnear = hit.t + step_;
+    walk.hit_before = true;
+    walk.leaving_cell = c.leaving >= 0 ? cell_at(cells_, c.leaving, c.p) : -1;
+    walk.leaving_t = c.t;
+    walk.leaving_cosine = c.cosine;
+    walk.next_t = c.t + step_;
   }
 
   const PatchScene& scene_;

@@ -409,7 +409,7 @@ void PatchScene::build_geometry() {
       int base = int(m.positions.size());
       m.positions.insert(m.positions.end(), {p.corners[a], p.corners[b], p.corners[c]});
       m.indices.insert(m.indices.end(), {base, base + 1, base + 2});
-      patch_of_triangle_[side].push_back(i);
+      triangle_sides_[side].push_back({p.normal, i, p.twin});
     };
     add(0, 1, 2);
     if (p.corner_count == 4) add(0, 2, 3);
@@ -425,17 +425,15 @@ void PatchScene::build_geometry() {
   }
   geometry_ = std::make_unique<EmbreeScene>(std::move(world),
                                             std::map<std::string, std::vector<Primitive>>{},
-                                            std::vector<InstancePlacement>{});
+                                            std::vector<InstancePlacement>{},
+                                            /*every_hit_queries=*/true);
 }
 
 std::optional<PatchHit> PatchScene::intersect(const Ray& ray) const {
   std::optional<SurfaceInteraction> si = geometry_->intersect(ray);
   if (!si) return std::nullopt;
-  int patch = patch_of_triangle_[si->geometry_index][si->primitive_index];
-  if (dot(ray.d, patches_[patch].normal) > 0) {
-    if (patches_[patch].twin < 0) return std::nullopt;  // cannot happen: one-sided backs pass
-    patch = patches_[patch].twin;
-  }
+  int patch = side_reached(triangle_sides_[si->geometry_index][si->primitive_index], ray.d);
+  if (patch < 0) return std::nullopt;  // cannot happen: one-sided backs pass
   return PatchHit{patch, si->p, si->t};
 }
 
@@ -446,10 +444,26 @@ void PatchScene::intersect_packet(std::span<const PacketRay> rays,
   for (size_t i = 0; i < rays.size(); ++i) {
     hits[i] = PatchHit{};
     if (found[i].geometry < 0) continue;
-    int patch = patch_of_triangle_[found[i].geometry][found[i].primitive];
-    if (dot(rays[i].d, patches_[patch].normal) > 0) patch = patches_[patch].twin;
+    int patch = side_reached(triangle_sides_[found[i].geometry][found[i].primitive], rays[i].d);
     hits[i] = PatchHit{patch, rays[i].o + rays[i].d * found[i].t, found[i].t};
   }
+}
+
+void PatchScene::crossings(const PacketRay& ray, std::vector<Crossing>* crossings) const {
+  thread_local std::vector<PacketHit> found;  // kept between calls: one allocation a thread
+  found.clear();
+  geometry_->intersect_every(ray, &found);
+  crossings->clear();
+  for (const PacketHit& h : found) {
+    const TriangleSides& sides = triangle_sides_[h.geometry][h.primitive];
+    float cosine = dot(ray.d, sides.normal);
+    Crossing c{h.t, ray.o + ray.d * h.t, sides.front, sides.back, std::abs(cosine)};
+    if (cosine > 0) std::swap(c.arrival, c.leaving);
+    if (c.arrival >= 0) crossings->push_back(c);  // (one-sided backs are filtered out before)
+  }
+  std::sort(crossings->begin(), crossings->end(), [](const Crossing& a, const Crossing& b) {
+    return a.t != b.t ? a.t < b.t : a.arrival < b.arrival;
+  });
 }
 
 bool PatchScene::occluded(const Point3& a, const Normal3& na, const Point3& b,

@@ -73,6 +73,16 @@ struct PatchHit {
   float t = 0;
 };
 
+// A polygon a line crosses: the patch side facing where the line comes from (`arrival`), the
+// side it leaves from (its twin, -1 for a one-sided polygon), and |cos| between the line and
+// the polygon's normal.
+struct Crossing {
+  float t = 0;
+  Point3 p;
+  int arrival = -1, leaving = -1;
+  float cosine = 0;
+};
+
 class PatchScene {
  public:
   // Meshes every primitive of `scene`. Warns once per material that is not purely diffuse
@@ -97,6 +107,9 @@ class PatchScene {
   // The same for up to EmbreeScene::kPacketSize rays traced together, each from its tnear:
   // hits[i].patch is -1 where ray i meets nothing.
   void intersect_packet(std::span<const PacketRay> rays, std::span<PatchHit> hits) const;
+  // Every polygon the ray crosses with t in [tnear, tfar], replacing `crossings`, ordered by t
+  // and then arrival side.
+  void crossings(const PacketRay& ray, std::vector<Crossing>* crossings) const;
   // Whether the open segment from a to b is blocked, both points lying on patches.
   bool occluded(const Point3& a, const Normal3& na, const Point3& b, const Normal3& nb) const;
   // Whether anything blocks the ray before its tmax.
@@ -116,8 +129,18 @@ class PatchScene {
   std::vector<std::string> group_names_ = {""};
   int current_group_ = 0;  // of the primitive being meshed
   bool all_two_sided_ = false;
-  // Per Embree triangle of the two meshes (two-sided, one-sided): the front patch it covers.
-  std::array<std::vector<int>, 2> patch_of_triangle_;
+  // Per Embree triangle of the two meshes (two-sided, one-sided): the polygon's normal, its
+  // front patch and that patch's twin, side by side (global lines read them at every
+  // crossing, where the ~100-byte patches would cost a cache miss each).
+  struct TriangleSides {
+    Normal3 normal;
+    int front = -1, back = -1;
+  };
+  std::array<std::vector<TriangleSides>, 2> triangle_sides_;
+  // The side of the triangle's polygon a ray with direction d reaches (-1: a one-sided back).
+  int side_reached(const TriangleSides& sides, const Vec3& d) const {
+    return dot(d, sides.normal) > 0 ? sides.back : sides.front;
+  }
   std::array<std::vector<Point3>, 2> positions_;
   PatchStats stats_;
   float total_area_ = 0;
