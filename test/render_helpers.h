@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <string>
 
@@ -71,6 +72,29 @@ inline RGB mean_rgb(const Image& image) {
       for (int c = 0; c < 3; ++c) s[c] += image.at(x, y, c);
   double n = double(image.width()) * image.height();
   return RGB(float(s[0] / n), float(s[1] / n), float(s[2] / n));
+}
+
+// The image mean and its standard error from the pixels' scatter (pixels are independent).
+struct MeanAndError {
+  RGB mean, error;
+};
+inline MeanAndError mean_and_error(const Image& image) {
+  RGB m = mean_rgb(image);
+  double s2[3] = {0, 0, 0};
+  for (int y = 0; y < image.height(); ++y)
+    for (int x = 0; x < image.width(); ++x)
+      for (int c = 0; c < 3; ++c) s2[c] += std::pow(image.at(x, y, c) - m[c], 2);
+  double n = double(image.width()) * image.height();
+  RGB e;
+  for (int c = 0; c < 3; ++c) e[c] = float(std::sqrt(s2[c] / (n - 1) / n));
+  return {m, e};
+}
+
+inline void expect_near_rgb(const Image& image, const RGB& expected, const std::string& what) {
+  MeanAndError r = mean_and_error(image);
+  for (int c = 0; c < 3; ++c)
+    EXPECT_NEAR(r.mean[c], expected[c], 5 * r.error[c] + 2e-3f * expected[c])
+        << what << ", channel " << c << " (standard error " << r.error[c] << ")";
 }
 
 }  // namespace entropic::test

@@ -12,29 +12,6 @@
 namespace entropic::test {
 namespace {
 
-// The image mean and its standard error from the pixels' scatter (pixels are independent).
-struct MeanAndError {
-  RGB mean, error;
-};
-MeanAndError mean_and_error(const Image& image) {
-  RGB m = mean_rgb(image);
-  double s2[3] = {0, 0, 0};
-  for (int y = 0; y < image.height(); ++y)
-    for (int x = 0; x < image.width(); ++x)
-      for (int c = 0; c < 3; ++c) s2[c] += std::pow(image.at(x, y, c) - m[c], 2);
-  double n = double(image.width()) * image.height();
-  RGB e;
-  for (int c = 0; c < 3; ++c) e[c] = float(std::sqrt(s2[c] / (n - 1) / n));
-  return {m, e};
-}
-
-void expect_near_rgb(const Image& image, const RGB& expected, const std::string& what) {
-  MeanAndError r = mean_and_error(image);
-  for (int c = 0; c < 3; ++c)
-    EXPECT_NEAR(r.mean[c], expected[c], 5 * r.error[c] + 2e-3f * expected[c])
-        << what << ", channel " << c << " (standard error " << r.error[c] << ")";
-}
-
 // An orthographic view down the axis of a sphere of radius 10 filled with `medium` (a
 // MakeNamedMedium's parameters), inside an environment of radiance `env`: every camera ray
 // crosses a chord of length 20 (within 5e-7 over the tiny screen window).

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <set>
 #include <stdexcept>
 
@@ -200,19 +201,48 @@ class MediumTable {
   const Medium* find(const MediumRef& ref) const {
     return ref.name.empty() ? nullptr : media_.at(ref.name).get();
   }
+
+  // The media on the sides of shape `s` with `material`: those of its MediumInterface, but
+  // a material with an interior ("subsurface") fills the inside. The MediumInterface may then
+  // name an interior only if it is the exterior too (a shape that bounds no medium, as every
+  // shape in a fog): a different one would give the shape two interiors, an error.
+  MediumInterface for_shape(const ShapeEntity& s, const Material& material) {
+    MediumInterface sides{find(s.inside_medium), find(s.outside_medium)};
+    std::shared_ptr<const Medium> interior = material.interior();
+    if (!interior) return sides;
+    if (sides.inside && sides.is_transition())
+      throw_error(s.loc, "the shape's \"subsurface\" material fills it with a medium, but its "
+                  "MediumInterface (at {}) gives it the interior '{}' too; leave the interior "
+                  "empty or the same as the exterior",
+                  s.inside_medium.loc.to_string(), s.inside_medium.name);
+    sides.inside = interior.get();
+    if (implied_.empty()) first_implied_ = s.loc;
+    if (std::find(implied_.begin(), implied_.end(), interior) == implied_.end())
+      implied_.push_back(std::move(interior));
+    return sides;
+  }
+  // Where the first shape filled by its material was (nullopt: none is).
+  std::optional<FileLoc> first_implied() const {
+    return implied_.empty() ? std::nullopt : std::optional<FileLoc>(first_implied_);
+  }
+
+  // The named media and the interiors shapes use.
   std::vector<std::shared_ptr<const Medium>> all() const {
     std::vector<std::shared_ptr<const Medium>> r;
     for (const auto& [name, m] : media_) r.push_back(m);
+    r.insert(r.end(), implied_.begin(), implied_.end());
     return r;
   }
 
  private:
   std::map<std::string, std::shared_ptr<const Medium>> media_;
+  std::vector<std::shared_ptr<const Medium>> implied_;
+  FileLoc first_implied_;
 };
 
 // Creates a shape's geometries and, for emitters, one area light per primitive.
 void add_shape(const SceneDescription& d, const ShapeEntity& s, const NamedTextures& textures,
-               MaterialTable& materials, const MediumTable& media, std::vector<Primitive>& out,
+               MaterialTable& materials, MediumTable& media, std::vector<Primitive>& out,
                std::vector<std::shared_ptr<Light>>* lights, bool* any_moving,
                const PrivateInstances* private_instances = nullptr) {
   ShapeContext ctx{s.object_to_world, s.reverse_orientation, d.search_directory, s.loc};
@@ -220,7 +250,7 @@ void add_shape(const SceneDescription& d, const ShapeEntity& s, const NamedTextu
   std::shared_ptr<const Texture> alpha = shape_alpha(s, textures);
   auto geometries = shape_registry().create(s.name, s.params, ctx, s.loc);
   auto material = materials.for_shape(s.material);
-  const MediumInterface shape_media{media.find(s.inside_medium), media.find(s.outside_medium)};
+  const MediumInterface shape_media = media.for_shape(s, *material);
   auto primitive = [&](std::shared_ptr<Geometry> g) {
     return Primitive{g,     material.get(),       {},    one_sided,   alpha,
                      material->has_bsdf(), s.loc, shape_media, s.group};
@@ -361,14 +391,23 @@ BuiltScene build_scene(const SceneDescription& d) {
   scene.sampler = sampler_registry().create(name_or(d.sampler, kDefaultSampler), d.sampler.params,
                                             SamplerContext{scene.film->full_resolution()},
                                             d.sampler.loc);
-  const char* default_integrator = d.media.empty() ? kDefaultIntegrator : kDefaultMediaIntegrator;
+  std::optional<FileLoc> filled_shape = media.first_implied();
+  const char* default_integrator =
+      d.media.empty() && !filled_shape ? kDefaultIntegrator : kDefaultMediaIntegrator;
   built.integrator = integrator_registry().create(name_or(d.integrator, default_integrator),
                                                   d.integrator.params, IntegratorContext{},
                                                   d.integrator.loc);
-  if (!d.media.empty() && !built.integrator->renders_media())
-    warn(d.media.begin()->second.loc,
-         "integrator '{}' does not render participating media; \"volpath\" does",
-         name_or(d.integrator, default_integrator));
+  if (!built.integrator->renders_media()) {
+    if (!d.media.empty())
+      warn(d.media.begin()->second.loc,
+           "integrator '{}' does not render participating media; \"volpath\" does",
+           name_or(d.integrator, default_integrator));
+    if (filled_shape)
+      warn(*filled_shape,
+           "integrator '{}' renders only the dielectric boundary of \"subsurface\" materials; "
+           "\"volpath\" and \"bdpt\" render the medium inside",
+           name_or(d.integrator, default_integrator));
+  }
   return built;
 }
 

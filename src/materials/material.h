@@ -14,6 +14,8 @@
 
 namespace entropic {
 
+class Medium;
+
 class Material {
  public:
   virtual ~Material() = default;
@@ -26,6 +28,9 @@ class Material {
   // media, so every ray goes through them, shadow rays included, as the shadow rays of
   // pbrt-v4's volpath skip surfaces without a material.
   virtual bool has_bsdf() const { return true; }
+  // The medium the material fills its shape with, or null: "subsurface" is rendered as its
+  // dielectric boundary around a homogeneous interior (media/subsurface_material.cpp).
+  virtual std::shared_ptr<const Medium> interior() const { return nullptr; }
 
  protected:
   explicit Material(bool uses_choice = false) : uses_choice_(uses_choice) {}

@@ -45,15 +45,15 @@ TrowbridgeReitz RoughnessParams::distribution(const TextureEvalContext& ctx) con
   return TrowbridgeReitz(u, v);
 }
 
-ParamSpec eta_param_spec(const std::string& name) {
-  return {name, "float/spectrum", "1.5",
+ParamSpec eta_param_spec(const std::string& name, float def) {
+  return {name, "float/spectrum", fmt::format("{}", def),
           "index of refraction (a spectrum's green channel: no dispersion)"};
 }
 
-float read_eta(const ParamDict& params, const std::string& name) {
+float read_eta(const ParamDict& params, const std::string& name, float def) {
   const Parameter* p = params.find(name);
   float eta = p && p->type != ParamType::Float ? params.get_rgb(name)->g
-                                               : params.get_float(name, 1.5f);
+                                               : params.get_float(name, def);
   if (!(eta > 0)) throw_error(p->loc, "{} must be positive, not {}", name, eta);
   return eta;
 }

@@ -37,9 +37,10 @@ class RoughnessParams {
 
 // pbrt-v4's "eta" of dielectric interfaces: a float, or a spectrum (named, e.g. "glass-BK7", or
 // sampled). entropic renders in RGB, so a spectrum's green channel is used and dispersion is
-// not modelled. Default 1.5; must be positive. `name` is "eta" or "interface.eta".
-ParamSpec eta_param_spec(const std::string& name = "eta");
-float read_eta(const ParamDict& params, const std::string& name = "eta");
+// not modelled. Default 1.5 (subsurface: 1.33); must be positive. `name` is "eta" or
+// "interface.eta".
+ParamSpec eta_param_spec(const std::string& name = "eta", float def = 1.5f);
+float read_eta(const ParamDict& params, const std::string& name = "eta", float def = 1.5f);
 
 // pbrt-v4's conductor index: spectra "<prefix>eta" and "<prefix>k" (default copper), or a
 // normal-incidence "reflectance" instead of both.

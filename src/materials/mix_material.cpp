@@ -44,6 +44,11 @@ const Registrar kRegistrar(
         throw_error(p->loc, "mix materials need named materials, which are not available here");
       auto first = ctx.named_material(names[0], p->loc);
       auto second = ctx.named_material(names[1], p->loc);
+      // A per-hit choice cannot choose what fills the whole shape.
+      for (const auto& [name, m] : {std::pair{names[0], first}, std::pair{names[1], second}})
+        if (m->interior())
+          throw_error(p->loc, "mix cannot use '{}': a \"subsurface\" material fills its shape "
+                      "with a medium, which cannot be chosen per hit", name);
       return std::make_shared<MixMaterial>(
           std::move(first), std::move(second),
           get_float_texture(params, "amount", 0.5f, textures_of(ctx)));

@@ -1,9 +1,9 @@
 // "homogeneous": the same coefficients everywhere (pbrt-v4's HomogeneousMedium), given or
 // a measured medium by name ("preset"). Its single majorant is sigma_t itself, so delta
 // tracking never meets a null collision.
+#include "media/homogeneous.h"
+
 #include "media/measured_media.h"
-#include "media/medium.h"
-#include "media/medium_params.h"
 
 namespace entropic {
 namespace {
@@ -22,6 +22,14 @@ class HomogeneousMedium final : public Medium {
  private:
   MediumProperties props_;
 };
+
+}  // namespace
+
+std::shared_ptr<const Medium> make_homogeneous_medium(const Coefficients& c, const RGB& Le) {
+  return std::make_shared<HomogeneousMedium>(c, Le);
+}
+
+namespace {
 
 // A measured medium by name: its coefficients replace sigma_a and sigma_s (giving those too
 // is an error: they would not be used); "scale" converts from its mm^-1, and "g" applies.
@@ -46,7 +54,7 @@ const Registrar kRegistrar(
       Coefficients c =
           params.find("preset") ? preset_coefficients(params) : read_coefficients(params);
       RGB Le = read_medium_Le(params) * params.get_float("Lescale", 1);
-      return std::make_shared<HomogeneousMedium>(c, Le);
+      return make_homogeneous_medium(c, Le);
     });
 
 }  // namespace
