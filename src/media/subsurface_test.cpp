@@ -101,6 +101,18 @@ TEST(Subsurface, EachWayOfGivingTheCoefficientsReachesTheInterior) {
   expect_interior(*subsurface({}), RGB(0.0011f, 0.0024f, 0.014f), RGB(2.55f, 3.21f, 3.77f));
 }
 
+// As in pbrt-v4, the measured media's reduced coefficients take g = 0: a "g" with a name is
+// ignored, with a warning.
+TEST(Subsurface, NamedMediaIgnoreGWithAWarning) {
+  ::testing::internal::CaptureStderr();
+  auto marble = subsurface({string_param("name", "Marble"), float_param("g", 0.8f, 2)});
+  EXPECT_EQ(::testing::internal::GetCapturedStderr(),
+            "s.pbrt:2:5: warning: \"g\" is ignored with a named medium: its coefficients are "
+            "reduced scattering coefficients, for g = 0\n");
+  const HenyeyGreenstein& phase = marble->interior()->phase();
+  EXPECT_FLOAT_EQ(phase.p(Vec3(0, 0, 1), Vec3(0, 0, 1)), phase.p(Vec3(0, 0, 1), Vec3(0, 0, -1)));
+}
+
 std::string error_of(std::vector<Parameter> params) {
   try {
     subsurface(std::move(params));
