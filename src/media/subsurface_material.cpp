@@ -60,13 +60,15 @@ void reject(const ParamDict& params, const char* chosen, std::initializer_list<c
 // milk; all times "scale" (the coefficients are per mm; "scale" converts to scene units).
 Coefficients interior_coefficients(const ParamDict& params, float eta) {
   float scale = params.get_float("scale", 1);
-  if (!(scale > 0)) throw_error(params.find("scale")->loc, "subsurface's \"scale\" must be positive");
+  if (!(scale > 0))
+    throw_error(params.find("scale")->loc, "subsurface's \"scale\" must be positive");
   float g = read_g(params);
   if (const Parameter* name = params.find("name")) {
     reject(params, "name", {"sigma_a", "sigma_s", "reflectance", "mfp"});
-    const MeasuredMedium* m = find_measured_medium(params.get_string("name", ""));
+    std::string medium = params.get_string("name", "");
+    const MeasuredMedium* m = find_measured_medium(medium);
     if (!m)
-      throw_error(name->loc, "unknown measured medium '{}'; available: {}", name->strings.at(0),
+      throw_error(name->loc, "unknown measured medium '{}'; available: {}", medium,
                   measured_medium_names());
     // The tables give reduced scattering coefficients, which take g = 0 (as pbrt-v4 does).
     if (g != 0)
@@ -117,7 +119,8 @@ const Registrar kRegistrar(
                   "diffuse reflectance, instead of sigma_a and sigma_s (inverted through the "
                   "dipole's Rd)"},
                  {"mfp", "spectrum", "1 1 1", "mean free path 1 / sigma_t in mm, with reflectance"},
-                 {"scale", "float", "1", "multiplies the coefficients (and, as in pbrt-v4, the mean free path)"}},
+                 {"scale", "float", "1",
+                  "multiplies the coefficients (and, as in pbrt-v4, the mean free path)"}},
                 RoughnessParams::param_specs()),
             bump_param_specs())},
     [](const ParamDict& params, const MaterialContext& ctx) -> std::shared_ptr<const Material> {
