@@ -49,11 +49,11 @@ FUZZ_DIR ?= build-fuzz
 FUZZ_SECONDS ?= 60
 FUZZ_RUNS ?= 0
 FUZZ_TARGETS = fuzz_pbrt_parser fuzz_mgf_reader fuzz_ply_reader fuzz_image_reader fuzz_diff_metrics
-# The modules whose unit tests CI runs under the sanitizers: those that read input, and those
-# whose tests take under a minute there. lights, materials, integrators and radiosity (11
-# CPU-minutes of sanitized tests, over CI's budget) run sanitized only in `make sanitize`.
+# The modules whose unit tests CI runs under the sanitizers: every module (lights, materials,
+# integrators and radiosity, the slowest, take about 6.4 CPU-minutes of it). The end-to-end
+# tests (whole renders by the entropic binary) run sanitized only in `make sanitize`.
 CI_SANITIZED_MODULES = core parser mgf shapes image textures media criteria samplers filters \
-  cameras film scene builder regress complexity cmd
+  cameras film scene builder regress complexity cmd lights materials integrators radiosity
 space := $(subst ,, )
 fuzz-configure:
 	bash scripts/install-deps.sh --fuzz
