@@ -182,7 +182,8 @@ std::unique_ptr<OIIO::ImageInput> open_image_input(const std::string& path) {
   // ImageInput::open offers a file its reader rejects to every other format plugin in turn: a
   // slow, surprising path whose messages name the last plugin tried.)
   // Given a format name (here the extension) rather than a file, create() checks nothing more.
-  if (std::filesystem::is_directory(path)) throw_io_error("read", path, "it is a directory");
+  std::error_code ec;  // (the throwing form throws for a name the file system cannot take)
+  if (std::filesystem::is_directory(path, ec)) throw_io_error("read", path, "it is a directory");
   std::string extension = lowercase_extension(path);
   if (extension.size() < 2)
     throw_io_error("read", path, "its name has no extension, which chooses the image reader");

@@ -161,6 +161,18 @@ TEST_F(ImageFiles, EightBitFileMarkedLinearIsNotDecoded) {
   EXPECT_FLOAT_EQ(back.at(0, 0, 2), 1.0f);
 }
 
+// A name the file system cannot take is the reader's error about that file (std::filesystem's
+// throwing checks reported "filesystem error: status: File name too long" instead).
+TEST_F(ImageFiles, NameTooLongIsAReadError) {
+  const std::string name = path(std::string(300, 'n') + ".png");
+  try {
+    read_image(name);
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("cannot read image '" + name + "': ", 0), 0u) << e.what();
+  }
+}
+
 TEST_F(ImageFiles, FailedWriteThrowsAndLeavesNoFile) {
   Image im = Image::rgb(2, 2);
   std::string missing_dir = path("no/such/dir/out.exr");

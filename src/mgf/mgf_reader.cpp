@@ -268,7 +268,10 @@ size_t Reader::entity(const MgfFile& file, size_t index, size_t end) {
     size_t first = 2;
     if (l.words.size() > 3 && l.words[2] == "-m") real(l, 3, at), first = 4;
     parse_mgf_transform(std::span(l.words).subspan(first), at);
-    if (!fs::is_regular_file(relative_to(file, l.words[1])))
+    // The error_code form: a name the file system cannot take (too long, say) is a missing
+    // file, not a std::filesystem exception.
+    std::error_code ec;
+    if (!fs::is_regular_file(relative_to(file, l.words[1]), ec))
       throw_error(at, "'ies': cannot open IES file '{}'", relative_to(file, l.words[1]));
     warn(at, "'ies': IES luminaire '{}' is not rendered", l.words[1]);
   } else if (k == "c") {

@@ -202,7 +202,8 @@ void PbrtWriter::end_of_files() {
   for (size_t n = 0; n < ply_temporaries_.size(); ++n) rename(ply_temporaries_[n], ply_path(int(n)));
   rename(temporary_, path_);
   temporary_.clear();
-  for (int n = meshes_; fs::exists(ply_path(n)); ++n) fs::remove(ply_path(n));
+  std::error_code ec;
+  for (int n = meshes_; fs::exists(ply_path(n), ec); ++n) fs::remove(ply_path(n), ec);
 }
 
 }  // namespace entropic

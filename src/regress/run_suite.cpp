@@ -57,7 +57,8 @@ CaseResult run_case(const SuiteCase& c, SceneCache& scenes, bool keep_images,
   r.reference = c.reference;
   try {
     // Checked first, so that a missing reference costs no render.
-    if (!std::filesystem::exists(c.reference))
+    std::error_code ec;
+    if (!std::filesystem::exists(c.reference, ec))
       throw std::runtime_error(fmt::format(
           "reference '{}' does not exist (entropic regress --update-references renders it)",
           c.reference));

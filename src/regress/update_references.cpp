@@ -25,7 +25,8 @@ struct Reference {
 
 // "PSNRp 48.21 dB, mean bias +0.012% against the old one", or why there is nothing to compare.
 std::string change_against_old(const std::string& path, const Image& fresh) {
-  if (!std::filesystem::exists(path)) return "new";
+  std::error_code ec;  // (the throwing form throws for a name the file system cannot take)
+  if (!std::filesystem::exists(path, ec)) return "new";
   try {
     const Image old = read_image(path);
     if (old.width() != fresh.width() || old.height() != fresh.height())
