@@ -300,7 +300,8 @@ RGB BdptIntegrator::connect(const Scene& scene, const std::vector<Vertex>& light
     const Vertex& pt = camera[t - 1];
     if (!pt.is_connectible()) return RGB(0);
     auto chosen = choose_light_sample(*light_sampler_,
-                                      LightSampleContext{pt.p(), pt.si.n, pt.si.ns}, sampler);
+                                      LightSampleContext{pt.p(), pt.si.n, pt.si.ns}, sampler,
+                                      LightChoice::Global);
     if (!chosen) return RGB(0);
     sampled.type = VertexType::Light;
     sampled.light = chosen->light;

@@ -4,10 +4,10 @@ namespace entropic {
 
 std::optional<ChosenLightSample> choose_light_sample(const LightSampler& lights,
                                                      const LightSampleContext& ctx,
-                                                     Sampler& sampler) {
+                                                     Sampler& sampler, LightChoice choice) {
   float ul = sampler.get_1d();
   Point2 u = sampler.get_2d();
-  auto sampled = lights.sample(ul);
+  auto sampled = choice == LightChoice::ForPoint ? lights.sample(ctx, ul) : lights.sample(ul);
   if (!sampled) return std::nullopt;
   auto ls = sampled->light->sample_li(ctx, u);
   if (!ls || ls->L.is_black() || ls->pdf == 0) return std::nullopt;

@@ -17,11 +17,16 @@ struct ChosenLightSample {
   float pdf;  // of choosing the light and this point on it (solid angle)
 };
 
+// How the light is chosen: for the point being lit, or without it (bdpt, whose MIS weights
+// compare the choice with that of its light subpaths, which have no point to light).
+enum class LightChoice { ForPoint, Global };
+
 // Draws a light and a point on it as seen from `ctx` (one 1D and one 2D sample, always, so
 // that dimensions stay aligned); nothing when the light sends nothing there.
 std::optional<ChosenLightSample> choose_light_sample(const LightSampler& lights,
                                                      const LightSampleContext& ctx,
-                                                     Sampler& sampler);
+                                                     Sampler& sampler,
+                                                     LightChoice choice = LightChoice::ForPoint);
 
 struct UnoccludedLightSample {
   RGB f_cos_L;      // BSDF * |cos| * incident radiance: the contribution times light_pdf

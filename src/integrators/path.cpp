@@ -63,7 +63,7 @@ RGB PathIntegrator::Li(const Scene& scene, const Ray& camera_ray, Sampler& sampl
   // MIS weight of emission found by BSDF sampling, against sampling that light directly.
   auto emission_weight = [&](const Light* light, const SurfaceInteraction* hit) {
     if (depth == 0 || specular_bounce) return 1.0f;
-    float light_pdf = light_sampler_->pmf(light) * light->pdf_li(prev_ctx, ray.d, hit);
+    float light_pdf = light_sampler_->pmf(prev_ctx, light) * light->pdf_li(prev_ctx, ray.d, hit);
     return power_heuristic(1, prev_bsdf_pdf, 1, light_pdf);
   };
 

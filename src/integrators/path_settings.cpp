@@ -19,7 +19,8 @@ int read_max_depth(const ParamDict& params) {
 std::vector<ParamSpec> path_tracer_params() {
   return {max_depth_param(),
           {"lightsampler", "string", "bvh",
-           "how lights are chosen: uniform, power, or bvh (entropic: same as power)"},
+           "how lights are chosen: uniform, power, or bvh (by each light's estimated contribution "
+           "at the point lit)"},
           {"regularize", "bool", "false",
            "roughen near-specular BSDFs after the first non-specular bounce (biased; finds "
            "caustics of point lights)"}};

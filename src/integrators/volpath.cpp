@@ -115,7 +115,7 @@ RGB VolPathIntegrator::Li(const Scene& scene, const Ray& camera_ray, Sampler& sa
       L += beta * Le / r_u.average();
       return;
     }
-    float light_pdf = light_sampler_->pmf(light) * light->pdf_li(prev_ctx, ray.d, hit);
+    float light_pdf = light_sampler_->pmf(prev_ctx, light) * light->pdf_li(prev_ctx, ray.d, hit);
     L += beta * Le / (r_u + r_l * light_pdf).average();
   };
 

@@ -27,6 +27,14 @@ class DiffuseAreaLight final : public Light {
     return L_ * ((two_sided_ ? 2 : 1) * kPi * geometry_->area(primitive_));
   }
 
+  // A flat emitter's intensity along its normal is L * area; diffuse emission reaches pi/2
+  // beyond the normals.
+  std::optional<LightBounds> bounds() const override {
+    SurfaceBounds sb = geometry_->surface_bounds(primitive_);
+    return LightBounds{sb.box, sb.normals, 0, L_.max_component() * geometry_->area(primitive_),
+                       two_sided_};
+  }
+
   // Emission leaves the side the surface normal points to (ReverseOrientation is already in
   // the normal), or both sides.
   RGB L(const Point3& p, const Normal3& n, Point2 uv, const Vec3& w) const override {

@@ -2,6 +2,8 @@
 // GoniometricLight), in the equal-area octahedral parameterisation of the sphere. As in
 // pbrt-v4 the image is monochrome (the average of R, G and B) and tints the spectrum "I";
 // the image's centre is light-space +y, so that a photometric web's vertical axis is "up".
+#include <algorithm>
+
 #include "core/math.h"
 #include "core/sampling.h"
 #include "core/sphere_mapping.h"
@@ -36,6 +38,11 @@ class GoniometricLight final : public PositionLight {
     double sum = 0;
     for (float v : values_) sum += v;
     return I_ * float(4 * kPi * sum / values_.size());
+  }
+
+  // Every direction, at the image's brightest.
+  std::optional<LightBounds> bounds() const override {
+    return point_bounds(I_.max_component() * *std::max_element(values_.begin(), values_.end()));
   }
 
   // Directions in proportion to the image: a pixel's density is uniform over its solid angle.

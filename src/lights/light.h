@@ -10,6 +10,7 @@
 #include "core/registry.h"
 #include "core/rgb.h"
 #include "core/transform.h"
+#include "lights/light_bounds.h"
 #include "textures/texture.h"
 
 namespace entropic {
@@ -57,6 +58,9 @@ class Light {
   }
   // Total emitted power, used to choose lights in proportion to it.
   virtual RGB phi() const = 0;
+  // Where and how the light emits, for the BVH light sampler; nothing for lights at infinity
+  // (distant and infinite), which it samples apart from the others.
+  virtual std::optional<LightBounds> bounds() const { return std::nullopt; }
   virtual std::optional<LightLiSample> sample_li(const LightSampleContext& ctx, Point2 u) const = 0;
   // Solid-angle pdf of sample_li producing direction `wi`. For area lights `hit` is the surface
   // the ray reached; for infinite lights it is null. Delta lights return 0.

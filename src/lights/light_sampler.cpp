@@ -5,12 +5,15 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "lights/bvh_light_sampler.h"
+
 namespace entropic {
 
-LightSampler::LightSampler(std::vector<const Light*> lights, std::span<const float> weights)
+AliasLightSampler::AliasLightSampler(std::vector<const Light*> lights,
+                                     std::span<const float> weights)
     : lights_(std::move(lights)), pmf_(lights_.size()), cells_(lights_.size()) {
   if (weights.size() != lights_.size())
-    throw std::invalid_argument("LightSampler: one weight per light is needed");
+    throw std::invalid_argument("AliasLightSampler: one weight per light is needed");
   size_t n = lights_.size();
   for (size_t i = 0; i < n; ++i) index_[lights_[i]] = int(i);
   if (n == 0) return;
@@ -45,7 +48,7 @@ LightSampler::LightSampler(std::vector<const Light*> lights, std::span<const flo
   for (int i : large) cells_[i] = Cell{1, i};
 }
 
-std::optional<SampledLight> LightSampler::sample(float u) const {
+std::optional<SampledLight> AliasLightSampler::sample(float u) const {
   if (lights_.empty()) return std::nullopt;
   size_t n = cells_.size();
   float scaled = u * n;
@@ -55,24 +58,38 @@ std::optional<SampledLight> LightSampler::sample(float u) const {
   return SampledLight{lights_[chosen], pmf_[chosen]};
 }
 
-float LightSampler::pmf(const Light* light) const {
+float AliasLightSampler::pmf(const Light* light) const {
   auto it = index_.find(light);
   return it == index_.end() ? 0 : pmf_[it->second];
 }
 
-std::unique_ptr<LightSampler> make_light_sampler(
-    const std::string& kind, const std::vector<std::shared_ptr<Light>>& lights) {
-  bool by_power = kind == "power" || kind == "bvh";
-  if (!by_power && kind != "uniform")
-    throw std::invalid_argument(
-        fmt::format("unknown light sampler '{}'; valid: uniform, power, bvh", kind));
+namespace {
+
+std::unique_ptr<AliasLightSampler> weighted(const std::vector<std::shared_ptr<Light>>& lights,
+                                            bool by_power) {
   std::vector<const Light*> pointers;
   std::vector<float> weights;
   for (const auto& light : lights) {
     pointers.push_back(light.get());
     weights.push_back(by_power ? light->phi().luminance() : 1.0f);
   }
-  return std::make_unique<LightSampler>(std::move(pointers), weights);
+  return std::make_unique<AliasLightSampler>(std::move(pointers), weights);
+}
+
+}  // namespace
+
+std::unique_ptr<AliasLightSampler> make_power_light_sampler(
+    const std::vector<std::shared_ptr<Light>>& lights) {
+  return weighted(lights, true);
+}
+
+std::unique_ptr<LightSampler> make_light_sampler(
+    const std::string& kind, const std::vector<std::shared_ptr<Light>>& lights) {
+  if (kind == "bvh") return std::make_unique<BvhLightSampler>(lights);
+  if (kind != "power" && kind != "uniform")
+    throw std::invalid_argument(
+        fmt::format("unknown light sampler '{}'; valid: uniform, power, bvh", kind));
+  return weighted(lights, kind == "power");
 }
 
 }  // namespace entropic

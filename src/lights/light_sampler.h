@@ -1,5 +1,6 @@
-// Choosing one light per light sample: uniformly, or in proportion to emitted power. Built
-// once per render; sample() and pmf() are O(1) (Walker's alias method, and an index map).
+// Choosing one light per light sample. The uniform and power samplers ignore the point being
+// lit (Walker's alias method: O(1)); the BVH sampler (lights/bvh_light_sampler.h) chooses by
+// an estimate of each light's contribution at the point. Built once per render.
 #pragma once
 
 #include <memory>
@@ -20,13 +21,29 @@ struct SampledLight {
 
 class LightSampler {
  public:
-  // Chooses lights[i] with probability weights[i] / sum(weights); uniformly if every weight is
-  // zero. Weights must be non-negative and finite (others count as zero).
-  LightSampler(std::vector<const Light*> lights, std::span<const float> weights);
+  virtual ~LightSampler() = default;
+  // A light for lighting the point `ctx`; nullopt when no light can reach it. An integrator's
+  // MIS weight of a light found by BSDF sampling asks pmf() with the same context.
+  virtual std::optional<SampledLight> sample(const LightSampleContext& ctx, float u) const = 0;
+  virtual float pmf(const LightSampleContext& ctx, const Light* light) const = 0;  // 0: not here
+  // Without a point to light (the start of light subpaths, and bdpt's light vertices).
+  virtual std::optional<SampledLight> sample(float u) const = 0;
+  virtual float pmf(const Light* light) const = 0;
+};
 
-  std::optional<SampledLight> sample(float u) const;  // nullopt when there are no lights
-  float pmf(const Light* light) const;                // 0 for a light not in the sampler
-  size_t size() const { return lights_.size(); }
+// Chooses lights[i] with probability weights[i] / sum(weights), whatever the context;
+// uniformly if every weight is zero. Weights must be non-negative and finite (others count as
+// zero).
+class AliasLightSampler final : public LightSampler {
+ public:
+  AliasLightSampler(std::vector<const Light*> lights, std::span<const float> weights);
+
+  std::optional<SampledLight> sample(const LightSampleContext&, float u) const override {
+    return sample(u);
+  }
+  float pmf(const LightSampleContext&, const Light* light) const override { return pmf(light); }
+  std::optional<SampledLight> sample(float u) const override;  // nullopt when there are no lights
+  float pmf(const Light* light) const override;                // 0 for a light not in the sampler
 
  private:
   // One cell of the alias table (Vose, "A linear algorithm for generating random numbers with
@@ -42,8 +59,12 @@ class LightSampler {
   std::unordered_map<const Light*, int> index_;
 };
 
-// `kind` is pbrt-v4's "lightsampler" name: "uniform", "power", or "bvh", which entropic does not
-// implement and samples by power instead. Throws std::invalid_argument for other names.
+// By power: each light's weight is the luminance of its emitted power.
+std::unique_ptr<AliasLightSampler> make_power_light_sampler(
+    const std::vector<std::shared_ptr<Light>>& lights);
+
+// `kind` is pbrt-v4's "lightsampler" name: "uniform", "power" or "bvh". Throws
+// std::invalid_argument, naming the valid ones, for other names.
 std::unique_ptr<LightSampler> make_light_sampler(
     const std::string& kind, const std::vector<std::shared_ptr<Light>>& lights);
 

@@ -12,6 +12,7 @@ class PointLight final : public PositionLight {
   PointLight(const Point3& p, const RGB& I) : PositionLight(p), I_(I) {}
 
   RGB phi() const override { return 4 * kPi * I_; }
+  std::optional<LightBounds> bounds() const override { return point_bounds(I_.max_component()); }
 
   std::optional<LightLeSample> sample_le(Point2, Point2 u_dir) const override {
     return LightLeSample{I_, Ray{p_, sample_uniform_sphere(u_dir)}, {}, 1, uniform_sphere_pdf()};

@@ -20,8 +20,17 @@ class PositionLight : public Light {
  protected:
   // Radiant intensity towards unit world direction `w`.
   virtual RGB intensity(const Vec3& w) const = 0;
+  // The bounds of this point emitting at most `peak` (W/sr) within `cone` (world space) and
+  // cos_theta_e beyond it.
+  LightBounds point_bounds(float peak, const DirectionCone& cone = DirectionCone::everywhere(),
+                           float cos_theta_e = 1) const;
 
   Point3 p_;  // world space
 };
+
+// The world-space cone of directions whose light-space angle to unit `axis` is at most
+// acos(cos_theta), when light_to_world keeps angles (a rotation times a uniform scale, maybe
+// mirrored); every direction otherwise, where a cone would not bound them.
+DirectionCone world_cone(const Transform& light_to_world, const Vec3& axis, float cos_theta);
 
 }  // namespace entropic

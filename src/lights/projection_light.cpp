@@ -62,6 +62,14 @@ class ProjectionLight final : public PositionLight {
     return sum;
   }
 
+  // The frustum's cone: from +z to the image's corners.
+  std::optional<LightBounds> bounds() const override {
+    float peak = 0;
+    for (const RGB& p : pixels_) peak = std::max(peak, p.max_component());
+    float cos_corner = 1 / std::sqrt(1 + sqr(half_x_) + sqr(half_y_));
+    return point_bounds(peak, world_cone(light_to_world_, {0, 0, 1}, cos_corner));
+  }
+
   // A point of the image in proportion to its power; the area density on the plane z = 1
   // becomes a solid-angle density through dA = dw / cos^3(theta).
   std::optional<LightLeSample> sample_le(Point2, Point2 u_dir) const override {

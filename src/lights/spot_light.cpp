@@ -33,6 +33,13 @@ class SpotLight final : public PositionLight {
     return I_ * (2 * kPi * ((1 - cos_start_) + (cos_start_ - cos_end_) / 2));
   }
 
+  // Full intensity within the falloff's start, none beyond its end.
+  std::optional<LightBounds> bounds() const override {
+    float cos_theta_e = std::cos(safe_acos(cos_end_) - safe_acos(cos_start_));
+    return point_bounds(I_.max_component(), world_cone(light_to_world_, axis_, cos_start_),
+                        cos_theta_e);
+  }
+
   // Directions uniform in the cone (in light space; a CTM that is not a rotation makes the
   // density approximate, as in pbrt-v4).
   std::optional<LightLeSample> sample_le(Point2, Point2 u_dir) const override {

@@ -151,11 +151,12 @@ class RadiosityIntegrator final : public RayIntegrator {
     at.ns = patch.normal;
     Frame frame = Frame::from_z(patch.normal);
     RGB direct(0), indirect(0);
+    LightSampleContext ctx{at.p, at.n, at.ns};
     for (int k = 0; k < settings_.gather_samples; ++k) {
       float ul = sampler.get_1d();
       Point2 u = sampler.get_2d();
-      if (auto chosen = light_sampler_->sample(ul)) {
-        auto ls = chosen->light->sample_li(LightSampleContext{at.p, at.n, at.ns}, u);
+      if (auto chosen = light_sampler_->sample(ctx, ul)) {
+        auto ls = chosen->light->sample_li(ctx, u);
         float cos = ls ? dot(ls->wi, at.n) : 0;
         if (cos > 0 && ls->pdf > 0 && !ls->L.is_black()) {
           ++counters.shadow_rays;

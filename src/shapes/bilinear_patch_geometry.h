@@ -27,6 +27,9 @@ class BilinearPatchGeometry final : public Geometry {
   size_t primitive_count() const override { return mesh_.patch_count(); }
   Bounds3 bounds() const override { return bounds_; }
   Bounds3 primitive_bounds(int prim) const override;  // the corners' box contains the patch
+  SurfaceBounds surface_bounds(int prim) const override {
+    return {primitive_bounds(prim), DirectionCone::everywhere()};
+  }
   std::optional<PrimitiveHit> intersect(int prim, const Ray& ray, float tmin) const override;
   // hit.u and hit.v are the patch parameters (u from p00 to p10, v from p00 to p01).
   SurfaceInteraction interaction(int prim, const Ray& ray, const PrimitiveHit& hit) const override;

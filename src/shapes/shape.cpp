@@ -29,6 +29,10 @@ Bounds3 Geometry::primitive_bounds(int) const {
       "Geometry::primitive_bounds called on a geometry Embree intersects natively");
 }
 
+SurfaceBounds Geometry::surface_bounds(int) const {
+  return {bounds(), DirectionCone::everywhere()};
+}
+
 SurfaceInteraction surface_interaction(const Ray& ray, float t, const Point3& p, const Normal3& n,
                                        const Normal3& ns, const SurfaceDerivatives& d, Point2 uv) {
   SurfaceInteraction si;

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/interaction.h"
+#include "core/direction_cone.h"
 #include "core/math.h"
 #include "core/registry.h"
 #include "core/transform.h"
@@ -63,6 +64,12 @@ struct PrimitiveHit {
   float u = 0, v = 0;
 };
 
+// Where a primitive's surface is and which way it faces (for the BVH light sampler).
+struct SurfaceBounds {
+  Bounds3 box;
+  DirectionCone normals;  // holds the normal of every point (the one emission's side follows)
+};
+
 class Geometry {
  public:
   virtual ~Geometry() = default;
@@ -98,6 +105,8 @@ class Geometry {
   virtual std::optional<ShapeSample> sample_solid_angle(int prim, const Point3& ref, Point2 u) const;
   // The solid-angle pdf of sample_solid_angle for the direction that reached `hit`.
   virtual float pdf_solid_angle(int prim, const Point3& ref, const SurfaceInteraction& hit) const;
+  // The default bounds the whole geometry, facing every way.
+  virtual SurfaceBounds surface_bounds(int prim) const;
 };
 
 // The shading geometry's partial derivatives at a surface point (SurfaceInteraction's

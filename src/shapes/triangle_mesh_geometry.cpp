@@ -55,6 +55,28 @@ TriangleMeshGeometry::Normals TriangleMeshGeometry::normals(int prim, float b1, 
   return s;
 }
 
+SurfaceBounds TriangleMeshGeometry::surface_bounds(int prim) const {
+  SurfaceBounds b{{}, DirectionCone::everywhere()};
+  for (int i = 0; i < 3; ++i) b.box.expand(corner(prim, i));
+  Normal3 n = face_normals_[prim];
+  if (n == Normal3(0, 0, 0)) return b;
+  // normals() turns n to the side of the interpolated shading normal: when every vertex
+  // normal lies on one side, so does every interpolation of them; otherwise both sides occur.
+  if (!mesh_.normals.empty()) {
+    int positive = 0, negative = 0;
+    for (int i = 0; i < 3; ++i) {
+      float side = dot(n, mesh_.normals[mesh_.indices[3 * prim + i]]);
+      if (mesh_.reverse_orientation) side = -side;
+      positive += side > 0;
+      negative += side < 0;
+    }
+    if (negative == 3) n = -n;
+    else if (positive != 3) return b;
+  }
+  b.normals = {n, 1};
+  return b;
+}
+
 TriangleMeshGeometry::SurfacePoint TriangleMeshGeometry::evaluate(int prim, float b1,
                                                                   float b2) const {
   const int* v = &mesh_.indices[3 * prim];

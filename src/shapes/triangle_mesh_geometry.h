@@ -27,6 +27,8 @@ class TriangleMeshGeometry final : public Geometry {
   // hemisphere (where the construction loses precision); area sampling otherwise.
   std::optional<ShapeSample> sample_solid_angle(int prim, const Point3& ref, Point2 u) const override;
   float pdf_solid_angle(int prim, const Point3& ref, const SurfaceInteraction& hit) const override;
+  // The triangle's box and its face normal, on the side its shading normals take.
+  SurfaceBounds surface_bounds(int prim) const override;
 
  private:
   struct Normals {
