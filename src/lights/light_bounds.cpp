@@ -5,24 +5,50 @@
 
 namespace entropic {
 
+namespace {
+
+bool inside(const Bounds3& b, const Point3& p) {
+  return p.x >= b.min.x && p.x <= b.max.x && p.y >= b.min.y && p.y <= b.max.y &&
+         p.z >= b.min.z && p.z <= b.max.z;
+}
+
+// The cosine of the half-angle of the cone around unit `axis` (from p towards the box) that
+// holds every direction from p to the box, or -1 for every direction. Where the corners lie
+// within less than pi/2 of the axis, so does the whole box: the directions within an acute
+// angle of an axis form a convex cone.
+float box_cone_cos(const Bounds3& b, const Point3& p, const Vec3& axis) {
+  float cos_theta = 1;
+  for (int i = 0; i < 8; ++i) {
+    Point3 corner(i & 1 ? b.max.x : b.min.x, i & 2 ? b.max.y : b.min.y, i & 4 ? b.max.z : b.min.z);
+    Vec3 d = corner - p;
+    float len = length(d);
+    if (!(len > 0)) return -1;
+    cos_theta = std::min(cos_theta, dot(d, axis) / len);
+  }
+  return cos_theta > 0 ? cos_theta : -1;
+}
+
+}  // namespace
+
 float LightBounds::importance(const Point3& p, const Normal3& n) const {
   Point3 pc = box.center();
-  float r2 = length_squared(box.diagonal()) / 4;  // the bounding sphere's squared radius
   float dist2 = length_squared(p - pc);
-  // Close to the box the inverse square law would explode: no nearer than the sphere's radius.
-  float d2 = std::max(dist2, r2);
+  // Near a group's centre the inverse square law would explode (and starve its siblings): no
+  // nearer than half its bounding sphere's radius.
+  float d2 = std::max(dist2, length_squared(box.diagonal()) / 16);
   if (!(d2 > 0)) return 0;  // p is the point light itself, which does not light it
 
-  // Inside the bounding sphere every direction may come from the box.
-  if (dist2 <= r2) return std::min(phi / d2, std::numeric_limits<float>::max());
-  float cos_theta_b = safe_sqrt(1 - r2 / dist2);
+  constexpr float kMax = std::numeric_limits<float>::max();  // sums of importances stay finite
+  if (inside(box, p) || !(dist2 > 0)) return std::min(phi / d2, kMax);
   Vec3 wi = (p - pc) / std::sqrt(dist2);  // from the lights towards p
+  float cos_theta_b = box_cone_cos(box, p, -wi);
+  if (cos_theta_b <= -1) return std::min(phi / d2, kMax);
 
   float cos_theta_w = dot(normals.w, wi);
   if (two_sided) cos_theta_w = std::abs(cos_theta_w);
   // theta' = max(0, theta_w - theta_o - theta_b).
   float cos_theta_p = cos_reduced(cos_reduced(cos_theta_w, normals.cos_theta), cos_theta_b);
-  if (cos_theta_p < cos_theta_e) return 0;
+  if (cos_theta_p < cos_theta_e - 1e-5f) return 0;  // clearly outside, rounding aside
   float importance = phi * cos_theta_p / d2;
 
   if (n != Normal3(0, 0, 0)) {
@@ -30,7 +56,7 @@ float LightBounds::importance(const Point3& p, const Normal3& n) const {
     float cos_theta_i = std::abs(dot(wi, n)) / length(n);
     importance *= cos_reduced(cos_theta_i, cos_theta_b);
   }
-  return std::min(importance, std::numeric_limits<float>::max());  // sums stay finite
+  return std::min(importance, kMax);
 }
 
 LightBounds bounds_union(const LightBounds& a, const LightBounds& b) {

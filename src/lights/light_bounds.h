@@ -19,11 +19,11 @@ struct LightBounds {
   float phi = 0;
   bool two_sided = false;  // emits around -normals too
 
-  // An upper estimate of the irradiance this light (group) gives at point `p` with normal `n`
-  // (zero: no normal, a point in a medium): phi cos(theta') / d^2, with theta' the smallest
-  // angle between the emission cone and the direction to p, times the cosine at p, both
-  // angles reduced by the angle the box's bounding sphere subtends. Zero only where no point
-  // of the box can emit towards p.
+  // An estimate of the irradiance this light (group) gives at point `p` with normal `n` (zero:
+  // no normal, a point in a medium): phi cos(theta') / d^2, d the distance to the box's
+  // centre, theta' the smallest angle between the emission cone and the direction to p, times
+  // the cosine at p, both angles reduced by the half-angle of the cone of directions from p
+  // to the box. Zero only where no point of the box can emit towards p.
   float importance(const Point3& p, const Normal3& n) const;
 };
 
