@@ -22,7 +22,8 @@ struct TriangleLight {
 };
 
 // Areas 18, 0.0025 and 0.72, powers (L pi area) 17, 0.71 and 13.6: the power sampler chooses
-// them with probabilities 0.54, 0.023 and 0.43, the uniform one with 1/3 each. Seen from the
+// them with probabilities 0.54, 0.023 and 0.43, the uniform one with 1/3 each, the BVH one by
+// their estimated irradiance at each floor point. Seen from the
 // origin they do not overlap, so none shadows another.
 const std::vector<TriangleLight> kLights = {
     {{{-3, -3, 2}, {0, 3, 2}, {3, -3, 2}}, 0.3f},             // large and dim, overhead
@@ -65,7 +66,7 @@ TEST(MultilightIrradiance, FloorRadianceIsAlbedoOverPiTimesLambertsIrradiance) {
   for (const TriangleLight& light : kLights)
     irradiance += light.L * projected_solid_angle({0, 0, 0}, {0, 0, 1}, light.corners);
   double expected = kAlbedo / kPi * irradiance;
-  for (const char* light_sampler : {"uniform", "power"}) {
+  for (const char* light_sampler : {"uniform", "power", "bvh"}) {
     RGB m = mean_rgb(render_scene_text(scene(light_sampler)));
     EXPECT_NEAR(m.g, expected, 0.01 * expected) << light_sampler;
   }
