@@ -1,6 +1,7 @@
 #include "lights/light_bounds.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 namespace entropic {
@@ -15,17 +16,21 @@ bool inside(const Bounds3& b, const Point3& p) {
 // The cosine of the half-angle of the cone around unit `axis` (from p towards the box) that
 // holds every direction from p to the box, or -1 for every direction. Where the corners lie
 // within less than pi/2 of the axis, so does the whole box: the directions within an acute
-// angle of an axis form a convex cone.
+// angle of an axis form a convex cone. (Written without early exits, so that the compiler
+// computes the eight corners' square roots and quotients side by side: this runs twice per
+// tree level for every light sample and every light pdf.)
 float box_cone_cos(const Bounds3& b, const Point3& p, const Vec3& axis) {
-  float cos_theta = 1;
+  float cosines[8];
+  bool degenerate = false;
   for (int i = 0; i < 8; ++i) {
-    Point3 corner(i & 1 ? b.max.x : b.min.x, i & 2 ? b.max.y : b.min.y, i & 4 ? b.max.z : b.min.z);
-    Vec3 d = corner - p;
-    float len = length(d);
-    if (!(len > 0)) return -1;
-    cos_theta = std::min(cos_theta, dot(d, axis) / len);
+    float dx = (i & 1 ? b.max.x : b.min.x) - p.x, dy = (i & 2 ? b.max.y : b.min.y) - p.y,
+          dz = (i & 4 ? b.max.z : b.min.z) - p.z;
+    float len2 = dx * dx + dy * dy + dz * dz;
+    degenerate |= !(len2 > 0);
+    cosines[i] = (dx * axis.x + dy * axis.y + dz * axis.z) / std::sqrt(len2);
   }
-  return cos_theta > 0 ? cos_theta : -1;
+  float cos_theta = *std::min_element(cosines, cosines + 8);
+  return !degenerate && cos_theta > 0 ? std::min(cos_theta, 1.0f) : -1;
 }
 
 }  // namespace
@@ -41,7 +46,12 @@ float LightBounds::importance(const Point3& p, const Normal3& n) const {
   constexpr float kMax = std::numeric_limits<float>::max();  // sums of importances stay finite
   if (inside(box, p) || !(dist2 > 0)) return std::min(phi / d2, kMax);
   Vec3 wi = (p - pc) / std::sqrt(dist2);  // from the lights towards p
-  float cos_theta_b = box_cone_cos(box, p, -wi);
+  // Farther than its diameter from the box, the cone around the box's bounding sphere is
+  // nearly as tight as the corners' and costs one square root instead of eight (most points
+  // lit are far from most lights); nearer, the sphere would hold p and bound nothing.
+  float radius2 = length_squared(box.diagonal()) / 4;
+  float cos_theta_b = dist2 > 4 * radius2 ? std::sqrt(1 - radius2 / dist2)
+                                          : box_cone_cos(box, p, -wi);
   if (cos_theta_b <= -1) return std::min(phi / d2, kMax);
 
   float cos_theta_w = dot(normals.w, wi);
