@@ -21,18 +21,32 @@ namespace entropic {
 
 namespace {
 
-// At most this share of the image's pixels gets samples in one round of a budget.
-constexpr int kRoundFraction = 32;
-// The display preset refines the image in tiles of this many pixels squared.
+// Under a budget (and the batch scheme's neighbour-reading presets under a threshold) the
+// image is refined in tiles of this many pixels squared...
 constexpr int kTileSize = 16;
 // ... in this many phases of a budget (the tiles' shares are set again at each phase).
-constexpr int kDisplayPhases = 8;
+constexpr int kPhases = 8;
 // One criterion evaluation in this many is timed, for RenderStats::criterion_seconds.
 constexpr unsigned kTimedEvaluation = 16;
 
 // What the film gets for a sample: rejected radiance counts as black, as in uniform renders.
 RGB film_value(const CriterionSample& s) {
   return is_valid_radiance(s.color) ? s.color : RGB(0);
+}
+
+// A leaf that may be split under a budget: its value, pixel and place in the pixel's leaves.
+struct SplitCandidate {
+  float value;
+  int pixel, leaf;
+};
+
+// Highest value first, then image order: a total, thread-independent priority, so the chosen
+// leaves do not depend on the order they were found in. A NaN value never asks for refinement
+// under a threshold, so it comes last here.
+bool higher(const SplitCandidate& a, const SplitCandidate& b) {
+  auto key = [](float v) { return std::isnan(v) ? -kInfinity : v; };
+  if (key(a.value) != key(b.value)) return key(a.value) > key(b.value);
+  return a.pixel != b.pixel ? a.pixel < b.pixel : a.leaf < b.leaf;
 }
 
 struct Worker {
@@ -44,7 +58,8 @@ struct Worker {
   double pixel_seconds = 0;
   unsigned evaluations = 0;
   std::vector<float> weights;  // tree: the film-filter weights of the pixel being finished
-  GridMax rank;              // display: the priorities of the tile being refined
+  GridMax rank;              // batch: the ranking values of the tile being refined
+  std::vector<SplitCandidate> splits;  // tree: the leaves of the tile being refined
 };
 
 struct PixelState {
@@ -102,7 +117,7 @@ class AdaptiveRenderer {
                     (display_ ? kLuminanceMoments : kNoQuantities)),
         reads_first_hit_(quantities_ & (kGeometryStats | kDepthRange)),
         workers_([&] {
-          return Worker{s.base->clone(), ScratchBuffer(), {}, 0, 0, 0, 0, {}, GridMax()};
+          return Worker{s.base->clone(), ScratchBuffer(), {}, 0, 0, 0, 0, {}, GridMax(), {}};
         }),
         progress_(budget(), "render", options.quiet, options.progress) {}
 
@@ -136,32 +151,46 @@ class AdaptiveRenderer {
   CriterionSample shade(Worker& w, Point2 p_film) const;
   // Adds `count` filtered samples to pixel `i` (batch, supersample) and re-evaluates it.
   void add_samples(Worker& w, int i, int count);
-  // Runs `f(worker, item)` for every item, in parallel.
+  // Runs `f(worker, item)` for every item, in parallel, in chunks of at most `grain` items.
   template <typename F>
-  void parallel(const std::vector<int>& items, F f);
+  void parallel(const std::vector<int>& items, F f, size_t grain = 16);
 
   void first_pass();
   template <typename F>
   void finish_summaries(F contrast);
-  // The thesis and cycles presets: synchronous rounds over the whole image, but for the
-  // thesis preset under a threshold, where every pixel is refined on its own.
+  // Under the thesis preset with a threshold every pixel is refined on its own; otherwise
+  // tiles of kTileSize^2 pixels are refined on their own, in parallel (run_tiles).
   void run_batch();
   void run_batch_threshold();
-  // The display preset: tiles of kTileSize^2 pixels refined on their own, in parallel.
   struct Tile {
     int x0, y0, x1, y1;  // pixel indices in the image, x1 and y1 excluded
   };
   std::vector<Tile> tiles() const;
+  int tile_of(int i) const {
+    const int columns = (width_ + kTileSize - 1) / kTileSize;
+    return (i / width_) / kTileSize * columns + (i % width_) / kTileSize;
+  }
+  // Runs `f(worker, tile, share)` for every tile of a phase, in parallel.
+  template <typename F>
+  void parallel_tiles(const std::vector<int>& shares, F f);
+  // The preset's ranking value of pixel (x, y) while its tile is refined: the display
+  // priority, the cycles preset's 3x3 maximum (neighbours in other tiles with their values at
+  // the phase's start, frozen_) or the criterion's value.
+  float rank(int x, int y) const;
+  // The power of n that the ranking value falls with at a fixed spread.
+  float rank_power() const { return display_ ? 1.0f : s_.criterion->count_power(); }
   // Each tile's share of the samples that bring the image's total to `total`.
   std::vector<int> tile_shares(const std::vector<Tile>& tiles, const std::vector<float>& values,
                                long long total) const;
   // Gives `share` samples (or, with a threshold, as many as the criterion asks for) to the
   // tile's pixels, the next batch always to the one of highest priority.
   void refine_tile(Worker& w, const Tile& t, long long share, std::vector<float>& values);
-  void run_display();
+  void run_tiles();
   void run_supersample();
   void run_tree();         // threshold: each pixel's tree on its own
-  void run_tree_budget();  // targetspp: the image's leaves in one priority order
+  void run_tree_budget();  // targetspp: the image's leaves by tiles, in phases
+  // Splits `share` leaves of the tile's trees, the next always the highest-valued one.
+  void split_tile(Worker& w, const Tile& t, int share, std::vector<PixelTree>& trees);
   int node_size(int level) const { return (1 << s_.max_depth) >> (level - 1); }  // cells
   // Fills a new node with N_s^r samples (those of its parent inside it count) and
   // evaluates it.
@@ -192,6 +221,9 @@ class AdaptiveRenderer {
   std::vector<int> spp_;  // per pixel
   std::vector<PixelState> states_;  // batch, supersample
   std::unique_ptr<DisplayPriority> priority_;  // display_ only
+  // dilate_ only: every pixel's spread (its value times n^p), and the spreads at the phase's
+  // start.
+  std::vector<float> spread_, frozen_;
 };
 
 CriterionSample AdaptiveRenderer::shade(Worker& w, Point2 p_film) const {
@@ -212,16 +244,27 @@ CriterionSample AdaptiveRenderer::shade(Worker& w, Point2 p_film) const {
 }
 
 template <typename F>
-void AdaptiveRenderer::parallel(const std::vector<int>& items, F f) {
-  tbb::parallel_for(tbb::blocked_range<size_t>(0, items.size(), 16),
-                    [&](const tbb::blocked_range<size_t>& r) {
-                      Worker& w = workers_.local();
-                      auto start = std::chrono::steady_clock::now();
-                      for (size_t k = r.begin(); k != r.end(); ++k) f(w, items[k]);
-                      w.pixel_seconds += std::chrono::duration<double>(
-                                             std::chrono::steady_clock::now() - start)
-                                             .count();
-                    });
+void AdaptiveRenderer::parallel(const std::vector<int>& items, F f, size_t grain) {
+  tbb::parallel_for(
+      tbb::blocked_range<size_t>(0, items.size(), grain),
+      [&](const tbb::blocked_range<size_t>& r) {
+        Worker& w = workers_.local();
+        auto start = std::chrono::steady_clock::now();
+        for (size_t k = r.begin(); k != r.end(); ++k) f(w, items[k]);
+        w.pixel_seconds +=
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      },
+      tbb::simple_partitioner());
+}
+
+template <typename F>
+void AdaptiveRenderer::parallel_tiles(const std::vector<int>& shares, F f) {
+  // The largest shares first, so that the last tiles to finish are short ones.
+  std::vector<int> order(shares.size());
+  for (size_t k = 0; k < shares.size(); ++k) order[k] = int(k);
+  std::stable_sort(order.begin(), order.end(),
+                   [&](int a, int b) { return shares[size_t(a)] > shares[size_t(b)]; });
+  parallel(order, [&](Worker& w, int t) { f(w, t, shares[size_t(t)]); }, 1);
 }
 
 void AdaptiveRenderer::write_maps(Point2i pixel, const NodeSummary& summary, int spp,
@@ -249,22 +292,18 @@ void AdaptiveRenderer::add_samples(Worker& w, int i, int count) {
   }
   st.value = evaluate(w, st.summary, 1);
   if (display_) priority_->record(i, st.value, st.spp, st.summary.luminance());
+  if (dilate_) {
+    const float v = std::isnan(st.value) ? 0.0f : st.value;  // ranks last, as with a threshold
+    spread_[size_t(i)] = v * float(count_factor(st.spp, rank_power()));
+  }
   progress_.update(count);
 }
 
 void AdaptiveRenderer::first_pass() {
   states_.assign(size_t(pixel_count_), PixelState(quantities_));
+  if (dilate_) spread_.assign(size_t(pixel_count_), 0);
   parallel(all_pixels(), [&](Worker& w, int i) { add_samples(w, i, s_.initial_samples); });
 }
-
-// Orders by criterion value, highest first, then by pixel index: a total, thread-independent
-// priority.
-struct HigherValue {
-  const std::vector<float>& value;
-  bool operator()(int a, int b) const {
-    return value[size_t(a)] != value[size_t(b)] ? value[size_t(a)] > value[size_t(b)] : a < b;
-  }
-};
 
 void AdaptiveRenderer::run_batch_threshold() {
   // Each pixel asks on its own samples alone: no rounds, each pixel refined to the end on one
@@ -280,81 +319,8 @@ void AdaptiveRenderer::run_batch_threshold() {
 }
 
 void AdaptiveRenderer::run_batch() {
-  if (!(s_.target_spp > 0) && !dilate_) return run_batch_threshold();
-  first_pass();
-  long long spent = (long long)pixel_count_ * s_.initial_samples;
-  const long long total = budget();
-  const bool budgeted = s_.target_spp > 0;
-  // Every pixel's ranking value, kept up to date after each round for the pixels it sampled
-  // and, under the cycles preset, their neighbours (a scan of all pixel states per round
-  // would be serial work that grows with the image).
-  std::vector<float> values(static_cast<size_t>(pixel_count_));
-  auto update = [&](int i) {
-    const PixelState& st = states_[size_t(i)];
-    float& v = values[size_t(i)];
-    if (dilate_) {
-      v = 0;
-      for_neighbourhood(width_, height_, i,
-                        [&](int j) { v = std::max(v, states_[size_t(j)].value); });
-    } else {
-      v = st.value;
-    }
-  };
-  for (int i = 0; i < pixel_count_; ++i) update(i);
-  // The pixels that may get more samples. With a budget, their order is arbitrary: the
-  // priority is a total order, so the chosen pixels, and the image, do not depend on it.
-  auto wants = [&](int i) {
-    return (budgeted || values[size_t(i)] >= s_.epsilon) && states_[size_t(i)].spp < s_.max_spp;
-  };
-  std::vector<int> candidates;
-  for (int i = 0; i < pixel_count_; ++i)
-    if (wants(i)) candidates.push_back(i);
-  std::vector<int> round, touched;
-  std::vector<int> counts(size_t(pixel_count_), 0);
-  std::vector<char> is_touched(size_t(pixel_count_), 0);
-  for (;;) {
-    size_t k = candidates.size();
-    if (budgeted) {
-      // The budget in priority order: the highest values get the next batches.
-      long long remaining = total - spent;
-      if (remaining <= 0) break;
-      k = std::min<size_t>(
-          {k, size_t((remaining + s_.batch_samples - 1) / s_.batch_samples),
-           size_t(std::max(1, pixel_count_ / kRoundFraction))});
-      std::nth_element(candidates.begin(), candidates.begin() + long(k), candidates.end(),
-                       HigherValue{values});
-      std::sort(candidates.begin(), candidates.begin() + long(k), HigherValue{values});
-      for (size_t c = 0; c < k; ++c) {
-        const int i = candidates[c];
-        int n = int(std::min<long long>(
-            {s_.batch_samples, s_.max_spp - states_[size_t(i)].spp, remaining}));
-        counts[size_t(i)] = n;
-        remaining -= n;
-        spent += n;
-      }
-    } else {
-      for (int i : candidates)
-        counts[size_t(i)] = std::min(s_.batch_samples, s_.max_spp - states_[size_t(i)].spp);
-    }
-    round.assign(candidates.begin(), candidates.begin() + long(k));
-    std::erase_if(round, [&](int i) { return counts[size_t(i)] == 0; });
-    if (round.empty()) break;
-    std::sort(round.begin(), round.end());  // neighbours together, for coherent rays
-    parallel(round, [&](Worker& w, int i) { add_samples(w, i, counts[size_t(i)]); });
-    touched.clear();
-    for (int i : round) {
-      auto touch = [&](int j) {
-        if (!is_touched[size_t(j)]) is_touched[size_t(j)] = 1, touched.push_back(j);
-      };
-      if (dilate_) for_neighbourhood(width_, height_, i, touch);
-      else touch(i);
-    }
-    for (int j : touched) update(j), is_touched[size_t(j)] = 0;
-    // A budget keeps every pixel below maxspp a candidate; a threshold drops the satisfied.
-    if (!budgeted || std::any_of(round.begin(), round.end(), [&](int i) { return !wants(i); }))
-      std::erase_if(candidates, [&](int i) { return !wants(i); });
-  }
-  finish_summaries([&](int i) { return values[size_t(i)]; });
+  if (!(s_.target_spp > 0) && !dilate_ && !display_) return run_batch_threshold();
+  run_tiles();
 }
 
 std::vector<AdaptiveRenderer::Tile> AdaptiveRenderer::tiles() const {
@@ -368,16 +334,20 @@ std::vector<AdaptiveRenderer::Tile> AdaptiveRenderer::tiles() const {
 std::vector<int> AdaptiveRenderer::tile_shares(const std::vector<Tile>& tiles,
                                                const std::vector<float>& values,
                                                long long total) const {
-  // A pixel's pooled spread is its priority times its count; serving the highest spread / n
-  // first ends near n = clamp(spread / lambda, n now, maxspp), and a tile's share is what its
-  // pixels get there (a tile's sum of 256 pooled spreads varies much less than one pixel's).
+  // A pixel's spread is its ranking value times n^p (for the display priority its pooled
+  // spread); serving the highest value first ends near n = clamp((spread / lambda)^(1/p),
+  // n now, maxspp), the thesis' "refine while value >= lambda" with the lambda that spends the
+  // total, and a tile's share is what its pixels get there (a tile's sum of 256 counts varies
+  // much less than one pixel's).
+  const float power = rank_power();
   std::vector<float> spread(static_cast<size_t>(pixel_count_));
   std::vector<int> have(static_cast<size_t>(pixel_count_));
   for (int i = 0; i < pixel_count_; ++i) {
     have[size_t(i)] = states_[size_t(i)].spp;
-    spread[size_t(i)] = values[size_t(i)] * float(have[size_t(i)]);
+    spread[size_t(i)] = values[size_t(i)] * float(count_factor(have[size_t(i)], power));
   }
-  const std::vector<double> counts = equal_priority_counts(spread, have, s_.max_spp, total);
+  const std::vector<double> counts =
+      equal_priority_counts(spread, have, s_.max_spp, total, power);
   std::vector<double> weights;
   std::vector<int> caps;
   long long spent = 0;
@@ -404,21 +374,21 @@ void AdaptiveRenderer::refine_tile(Worker& w, const Tile& t, long long share,
   // (at maxspp, or below the threshold), kept by rows (a scan of all 256 per batch was 3%
   // of a render).
   const int tw = t.x1 - t.x0;
-  GridMax& rank = w.rank;
-  rank.reset(tw, t.y1 - t.y0);
+  GridMax& grid = w.rank;
+  grid.reset(tw, t.y1 - t.y0);
   auto update = [&](int x, int y) {
     const int i = y * width_ + x;
     const PixelState& st = states_[size_t(i)];
     float& v = values[size_t(i)];
-    v = priority_->priority(i, st.spp);
+    v = rank(x, y);
     const bool open = st.spp < s_.max_spp && (budgeted || v >= s_.epsilon);
-    rank.set(x - t.x0, y - t.y0, open ? v : -1);
+    grid.set(x - t.x0, y - t.y0, open ? v : -1);
   };
   for (int y = t.y0; y < t.y1; ++y)
     for (int x = t.x0; x < t.x1; ++x) update(x, y);
   while (!budgeted || share > 0) {
     // The highest priority, the first in raster order among equals.
-    const GridMax::Best best = rank.best();
+    const GridMax::Best best = grid.best();
     if (best.value < 0) break;
     const int k = best.index;
     const int x = t.x0 + k % tw, y = t.y0 + k / tw, i = y * width_ + x;
@@ -426,47 +396,54 @@ void AdaptiveRenderer::refine_tile(Worker& w, const Tile& t, long long share,
     if (budgeted) n = int(std::min<long long>(n, share));
     add_samples(w, i, n);
     share -= n;
-    // Its new spread changes its own priority and its neighbours' in the tile.
+    // Its new samples change its own value and (display, cycles) its neighbours' in the tile.
     for_neighbourhood_xy(width_, height_, x, y, [&](int nx, int ny) {
       if (nx >= t.x0 && nx < t.x1 && ny >= t.y0 && ny < t.y1) update(nx, ny);
     });
   }
 }
 
-void AdaptiveRenderer::run_display() {
+float AdaptiveRenderer::rank(int x, int y) const {
+  const int i = y * width_ + x;
+  const PixelState& st = states_[size_t(i)];
+  if (display_) return priority_->priority(i, st.spp);
+  // A NaN value (a criterion undefined on these samples) ranks last, as it never asks for
+  // refinement under a threshold.
+  if (!dilate_) return std::isnan(st.value) ? 0.0f : st.value;
+  // The largest spread of the neighbourhood over the pixel's own n^p: Cycles' dilated value
+  // where the neighbours have as many samples as the pixel (as in its rounds), and a value
+  // that falls with the pixel's own samples, so that a pixel refined for a neighbour's sake
+  // does not keep the first place while that neighbour waits.
+  const int tx = x - x % kTileSize, ty = y - y % kTileSize;
+  float spread = 0;
+  for_neighbourhood_xy(width_, height_, x, y, [&](int nx, int ny) {
+    const size_t j = size_t(ny) * size_t(width_) + size_t(nx);
+    const bool own_tile = nx >= tx && nx < tx + kTileSize && ny >= ty && ny < ty + kTileSize;
+    spread = std::max(spread, own_tile ? spread_[j] : frozen_[j]);
+  });
+  return spread / float(count_factor(st.spp, rank_power()));
+}
+
+void AdaptiveRenderer::run_tiles() {
   first_pass();
-  std::vector<float> values(static_cast<size_t>(pixel_count_));  // the priorities
+  std::vector<float> values(static_cast<size_t>(pixel_count_));  // the ranking values
   const std::vector<Tile> all = tiles();
   const bool budgeted = s_.target_spp > 0;
   const long long first = (long long)pixel_count_ * s_.initial_samples, total = budget();
   // A budget is spent in phases, each tile's share of a phase from the spreads at its start:
   // shares fixed from the first pass alone lost 2-3% RMSEa against the global order.
-  const int phases = budgeted ? kDisplayPhases : 1;
+  const int phases = budgeted ? kPhases : 1;
   for (int phase = 1; phase <= phases; ++phase) {
-    priority_->freeze();
-    for (int i = 0; i < pixel_count_; ++i)
-      values[size_t(i)] = priority_->priority(i, states_[size_t(i)].spp);
+    // A tile sees its neighbour tiles' pixels as they are now, whatever the others do next.
+    if (display_) priority_->freeze();
+    if (dilate_) frozen_ = spread_;
+    for (int i = 0; i < pixel_count_; ++i) values[size_t(i)] = rank(i % width_, i / width_);
     const std::vector<int> shares =
         budgeted ? tile_shares(all, values, first + (total - first) * phase / phases)
                  : std::vector<int>(all.size(), 0);
-    // The largest shares first, so that the last tiles to finish are short ones.
-    std::vector<int> order(all.size());
-    for (size_t k = 0; k < all.size(); ++k) order[k] = int(k);
-    std::stable_sort(order.begin(), order.end(),
-                     [&](int a, int b) { return shares[size_t(a)] > shares[size_t(b)]; });
-    tbb::parallel_for(
-        tbb::blocked_range<size_t>(0, order.size(), 1),
-        [&](const tbb::blocked_range<size_t>& r) {
-          Worker& w = workers_.local();
-          auto start = std::chrono::steady_clock::now();
-          for (size_t k = r.begin(); k != r.end(); ++k) {
-            const int t = order[k];
-            refine_tile(w, all[size_t(t)], shares[size_t(t)], values);
-          }
-          w.pixel_seconds +=
-              std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        },
-        tbb::simple_partitioner());
+    parallel_tiles(shares, [&](Worker& w, int t, int share) {
+      refine_tile(w, all[size_t(t)], share, values);
+    });
   }
   finish_summaries([&](int i) { return values[size_t(i)]; });
 }
@@ -638,77 +615,68 @@ void AdaptiveRenderer::run_tree() {
   });
 }
 
-// A leaf that may be split next round: its value, pixel and place in the pixel's leaves.
-struct SplitCandidate {
-  float value;
-  int pixel, leaf;
-};
+void AdaptiveRenderer::split_tile(Worker& w, const Tile& t, int share,
+                                  std::vector<PixelTree>& trees) {
+  // A heap of the tile's leaves above the deepest level, the highest on top.
+  std::vector<SplitCandidate>& heap = w.splits;
+  heap.clear();
+  auto lower = [](const SplitCandidate& a, const SplitCandidate& b) { return higher(b, a); };
+  auto push = [&](int i, size_t l) {
+    const TreeLeaf& leaf = trees[size_t(i)].leaves[l];
+    if (leaf.level >= s_.max_depth) return;
+    heap.push_back({leaf.value, i, int(l)});
+    std::push_heap(heap.begin(), heap.end(), lower);
+  };
+  for (int y = t.y0; y < t.y1; ++y)
+    for (int x = t.x0; x < t.x1; ++x)
+      for (size_t l = 0; l < trees[size_t(y * width_ + x)].leaves.size(); ++l)
+        push(y * width_ + x, l);
+  for (; share > 0 && !heap.empty(); --share) {
+    std::pop_heap(heap.begin(), heap.end(), lower);
+    const SplitCandidate split = heap.back();
+    heap.pop_back();
+    PixelTree& tree = trees[size_t(split.pixel)];
+    const size_t before = tree.leaves.size();
+    split_leaf(w, pixel_of(split.pixel), tree, size_t(split.leaf));
+    // The first child took its parent's place; the others were appended.
+    push(split.pixel, size_t(split.leaf));
+    for (size_t l = before; l < tree.leaves.size(); ++l) push(split.pixel, l);
+  }
+}
 
 void AdaptiveRenderer::run_tree_budget() {
   std::vector<PixelTree> trees(static_cast<size_t>(pixel_count_));
   const std::vector<int> all = all_pixels();
   parallel(all, [&](Worker& w, int i) { plant_tree(w, pixel_of(i), trees[size_t(i)]); });
-  // Every split turns one leaf of N_s^r samples into four, keeping the parent's samples.
+  // Every split turns one leaf of N_s^r samples into four, keeping the parent's samples: the
+  // nearest whole number of splits to the budget ends within 1.5 N_s^r samples of it over
+  // the whole image.
   const long long split_cost = 3LL * s_.node_samples;
-  long long remaining = budget() - (long long)pixel_count_ * s_.node_samples;
-  const size_t per_round = size_t(std::max(1, pixel_count_ / kRoundFraction));
-  // Highest value first, then image order: a total, thread-independent priority, so the
-  // chosen set does not depend on the candidates' order. A NaN value never asks for
-  // refinement under a threshold, so it comes last here.
-  auto key = [](float v) { return std::isnan(v) ? -kInfinity : v; };
-  auto higher = [&](const SplitCandidate& a, const SplitCandidate& b) {
-    if (key(a.value) != key(b.value)) return key(a.value) > key(b.value);
-    return a.pixel != b.pixel ? a.pixel < b.pixel : a.leaf < b.leaf;
-  };
-  // Every leaf above the deepest level, kept up to date after each round's splits (a scan of
-  // all trees per round would be serial work that grows with the image).
+  const long long splits = std::max(
+      0LL, std::llround(double(budget() - (long long)pixel_count_ * s_.node_samples) /
+                        double(split_cost)));
+  const std::vector<Tile> all_tiles = tiles();
   std::vector<SplitCandidate> candidates;
-  if (s_.max_depth > 1)
-    for (int i = 0; i < pixel_count_; ++i)
-      candidates.push_back({trees[size_t(i)].leaves[0].value, i, 0});
-  std::vector<int> round;  // where each pixel's splits start among the chosen candidates
-  std::vector<size_t> leaves_before;  // per pixel of the round: its leaf count before
-  for (;;) {
-    // The nearest whole number of splits to the rest of the budget: the total ends within
-    // 1.5 N_s^r samples of the target over the whole image (the rest may be -1.5 N_s^r).
-    const long long wanted = std::llround(double(remaining) / double(split_cost));
-    if (wanted <= 0 || candidates.empty()) break;
-    const size_t k = std::min({candidates.size(), size_t(wanted), per_round});
-    std::nth_element(candidates.begin(), candidates.begin() + long(k), candidates.end(), higher);
-    remaining -= (long long)k * split_cost;
-    // By pixel, then leaf: each pixel splits its chosen leaves in a fixed order, so its sample
-    // indices do not depend on the thread count. Splitting leaf l keeps every other leaf's
-    // place (the first child replaces it, the others are appended).
-    std::sort(candidates.begin(), candidates.begin() + long(k),
-              [](const SplitCandidate& a, const SplitCandidate& b) {
-                return a.pixel != b.pixel ? a.pixel < b.pixel : a.leaf < b.leaf;
-              });
-    round.clear();
-    leaves_before.clear();
-    for (size_t c = 0; c < k; ++c)
-      if (c == 0 || candidates[c].pixel != candidates[c - 1].pixel) {
-        round.push_back(int(c));
-        leaves_before.push_back(trees[size_t(candidates[c].pixel)].leaves.size());
-      }
-    parallel(round, [&](Worker& w, int start) {
-      const int i = candidates[size_t(start)].pixel;
-      for (size_t c = size_t(start); c < k && candidates[c].pixel == i; ++c)
-        split_leaf(w, pixel_of(i), trees[size_t(i)], size_t(candidates[c].leaf));
-    });
-    // The split leaves now hold their first children; the other children were appended.
-    for (size_t r = 0; r < round.size(); ++r) {
-      const int i = candidates[size_t(round[r])].pixel;
+  long long done = 0;
+  for (int phase = 1; phase <= kPhases; ++phase) {
+    // The phase's splits go to the highest-valued leaves of the image at its start (the
+    // thesis' "split iff value >= epsilon" with the epsilon that spends them); each tile's
+    // share is how many of them it holds, and it splits its own highest leaves in turn.
+    candidates.clear();
+    for (int i = 0; i < pixel_count_; ++i) {
       const std::vector<TreeLeaf>& leaves = trees[size_t(i)].leaves;
-      for (size_t l = leaves_before[r]; l < leaves.size(); ++l)
+      for (size_t l = 0; l < leaves.size(); ++l)
         if (leaves[l].level < s_.max_depth) candidates.push_back({leaves[l].value, i, int(l)});
     }
-    for (size_t c = 0; c < k; ++c) {
-      SplitCandidate& split = candidates[c];
-      const TreeLeaf& first_child = trees[size_t(split.pixel)].leaves[size_t(split.leaf)];
-      split.value = first_child.value;
-      if (first_child.level >= s_.max_depth) split.pixel = -1;
-    }
-    std::erase_if(candidates, [](const SplitCandidate& c) { return c.pixel < 0; });
+    const size_t k = size_t(std::min<long long>(splits * phase / kPhases - done,
+                                                (long long)candidates.size()));
+    std::nth_element(candidates.begin(), candidates.begin() + long(k), candidates.end(), higher);
+    std::vector<int> shares(all_tiles.size(), 0);
+    for (size_t c = 0; c < k; ++c) ++shares[size_t(tile_of(candidates[c].pixel))];
+    done += (long long)k;
+    parallel_tiles(shares, [&](Worker& w, int t, int share) {
+      split_tile(w, all_tiles[size_t(t)], share, trees);
+    });
   }
   parallel(all, [&](Worker& w, int i) {
     finish_tree(w, i, trees[size_t(i)]);
@@ -723,7 +691,7 @@ RenderStats AdaptiveRenderer::run() {
                                                   s_.criterion->count_power(), kTileSize);
   spp_.assign(size_t(pixel_count_), 0);
   switch (s_.scheme) {
-    case AdaptiveScheme::Batch: display_ ? run_display() : run_batch(); break;
+    case AdaptiveScheme::Batch: run_batch(); break;
     case AdaptiveScheme::Supersample: run_supersample(); break;
     case AdaptiveScheme::Tree: s_.target_spp > 0 ? run_tree_budget() : run_tree(); break;
   }

@@ -4,17 +4,16 @@
 //
 // Where every pixel decides on its own samples alone (the thesis preset's batch scheme and
 // the tree under a threshold) each pixel is refined to the end on one thread, the pixels in
-// parallel. The cycles preset (which reads the neighbours), the budgeted thesis batch and
-// tree, and the supersample scheme work in synchronous rounds over the whole image (a
-// round's pixels are traced in parallel with TBB, and the next round is chosen only after all
-// of them are done). The display preset (the
-// default) has no rounds: after the first pass each 16x16 tile gets its share of the budget
-// and spends it on one thread, the next batch always to its pixel of highest priority, the
-// tiles in parallel; the budget is shared out in 8 phases, each from the spreads at its start
-// (integrators/sample_budget.h), and a tile sees its neighbour tiles' pixels as they were then
-// (integrators/display_priority.h). Either way the image is bitwise identical for any thread
-// count. Every pixel sample index is traced at most once and in order, so the base sampler's
-// values are those of a uniform render.
+// parallel. Otherwise (the batch scheme's display preset, the default, and cycles preset,
+// which read the neighbours; any budget) there are no rounds: after the first pass each
+// 16x16 tile gets its share of the budget and spends it on one thread, the next batch always
+// to its pixel of highest ranking value (the tree: the next split to its highest leaf), the
+// tiles in parallel; the budget is shared out in 8 phases, each from the values at its start
+// (integrators/sample_budget.h), and a tile sees its neighbour tiles' pixels as they were
+// then (the display preset's spreads, integrators/display_priority.h; the cycles preset's
+// values). The supersample scheme's second pass is one parallel pass over the pixels. Either
+// way the image is bitwise identical for any thread count. Every pixel sample index is traced
+// at most once and in order, so the base sampler's values are those of a uniform render.
 //
 // Reconstruction: batch and supersample add their samples to the film through its pixel
 // filter, like a uniform render (the thesis' box filter is PixelFilter "box" with radius 0.5).
@@ -26,20 +25,19 @@
 // clamps each sample.
 //
 // A target average (targetspp) is met by spending a global budget in priority order instead
-// of searching for a threshold: every round gives the next samples (a batch, or a split of a
-// leaf) to the pixels or leaves with the highest ranking values (the criterion's value; for
-// the batch scheme under the display preset its pooled display form, integrators/
-// display_priority.h, and under the cycles preset its 3x3 maximum), at most 1/32 of the
-// image's pixels (batch) or that many splits (tree) per round, until the budget is spent. This
-// reaches the target in one render: to the sample for batch and supersample, within 1.5
-// nodesamples over the whole image for the tree (a split adds 3 nodesamples). For the tree it
-// is the thesis' rule "split iff value >= epsilon" with the epsilon that spends the budget,
-// found on the way instead of tuned by hand. The alternatives were rejected: bisection on
-// epsilon rebuilds every tree (a full render) per step, and calibrating epsilon on a subset of
-// pixels only estimates the final spp, so neither meets +-2% at the cost of one render. With
-// a threshold, the same rounds give every pixel that the criterion asks to refine its next
-// batch; the tree splits every leaf the criterion asks to, pixel by pixel. This is the
-// per-pixel algorithm of the thesis.
+// of searching for a threshold, a phase's part at a time. The batch scheme's tile share is
+// what its pixels get where serving the highest value first would end (a value falls as
+// n^-p, p the criterion's count_power(), 1 for the display priority), so the total is exact
+// to the sample. The tree's phase splits the leaves with the highest values at its start, a
+// tile as many as it holds of them (its own highest in turn), the whole image within 1.5
+// nodesamples of the target (a split adds 3 nodesamples). Both are the thesis' rule "refine
+// iff value >= epsilon" with the epsilon that spends the budget, found on the way instead of
+// tuned by hand. The alternatives were rejected: bisection on epsilon rebuilds every tree (a
+// full render) per step, and calibrating epsilon on a subset of pixels only estimates the
+// final spp, so neither meets +-2% at the cost of one render. With a threshold the batch
+// tiles give every pixel that the criterion asks to refine its next batch; the tree splits
+// every leaf the criterion asks to, pixel by pixel. This is the per-pixel algorithm of the
+// thesis.
 //
 // Extra film channels, only when the film writes maps (otherwise their statistics are not
 // kept): "spp" (samples of the pixel), "contrast" (the batch scheme's ranking value of the

@@ -81,8 +81,9 @@ RenderStats render(Scene& scene, int threads = 1, RGB bright = RGB(1, 0.8f, 0.6f
 long long check_spp_map(const Film& film) {
   EXPECT_EQ(film.extra_channels(), (std::vector<std::string>{"spp", "contrast", "Qc", "Qg"}));
   long long total = 0;
-  for (int y = 0; y < kRes; ++y)
-    for (int x = 0; x < kRes; ++x) {
+  const Bounds2i b = film.pixel_bounds();
+  for (int y = b.min.y; y < b.max.y; ++y)
+    for (int x = b.min.x; x < b.max.x; ++x) {
       EXPECT_EQ(film.channel({x, y}, 0), float(film.pixel_samples({x, y})));
       total += film.pixel_samples({x, y});
     }
@@ -179,6 +180,50 @@ TEST(AdaptiveRender, CyclesPresetDilatesToTheNeighbours) {
     for (int x = 0; x < kRes; ++x)
       EXPECT_EQ(scene.film->pixel_samples({x, y}), std::abs(x - kEdgeColumn) <= 1 ? 64 : 16)
           << x << " " << y;
+}
+
+// At 32x32 the edge is column 16, the first of the right tiles, so the dilation crosses the
+// border of the 16x16 tiles: column 15 reads column 16's value from another tile.
+constexpr int kTiledRes = 32;
+constexpr int kTiledEdgeColumn = 16;
+
+TEST(AdaptiveRender, CyclesPresetDilatesAcrossTileBorders) {
+  Scene scene = make_scene("adaptive", {string_param("preset", "cycles"),
+                                        float_param("threshold", 1e-6f), int_param("maxspp", 64)},
+                           kTiledRes);
+  render(scene, 2);
+  for (int y = 0; y < kTiledRes; ++y)
+    for (int x = 0; x < kTiledRes; ++x)
+      EXPECT_EQ(scene.film->pixel_samples({x, y}),
+                std::abs(x - kTiledEdgeColumn) <= 1 ? 64 : 16)
+          << x << " " << y;
+}
+
+// The budgeted thesis and cycles presets share the budget among tiles in phases: the total is
+// exact, the (dilated) edge gets more than any flat pixel, and one and two threads give the
+// same image.
+TEST(AdaptiveRender, BudgetedTilesAreExactAndDeterministic) {
+  for (const char* preset : {"thesis", "cycles"}) {
+    SCOPED_TRACE(preset);
+    std::vector<Parameter> params{float_param("targetspp", 12), int_param("maxspp", 256),
+                                  string_param("preset", preset)};
+    Scene one = make_scene("adaptive", params, kTiledRes),
+          two = make_scene("adaptive", params, kTiledRes);
+    RenderStats s1 = render(one, 1), s2 = render(two, 2);
+    EXPECT_EQ(s1.camera_samples, 12u * kTiledRes * kTiledRes);
+    EXPECT_EQ(check_spp_map(*one.film), 12LL * kTiledRes * kTiledRes);
+    const int reach = std::string(preset) == "cycles" ? 1 : 0;
+    int least_refined = 1 << 30, most_flat = 0;
+    for (int y = 0; y < kTiledRes; ++y)
+      for (int x = 0; x < kTiledRes; ++x) {
+        const int n = one.film->pixel_samples({x, y});
+        if (std::abs(x - kTiledEdgeColumn) <= reach) least_refined = std::min(least_refined, n);
+        else most_flat = std::max(most_flat, n);
+        EXPECT_EQ(n, two.film->pixel_samples({x, y}));
+        EXPECT_EQ(one.film->pixel_rgb({x, y}), two.film->pixel_rgb({x, y}));
+      }
+    EXPECT_GT(least_refined, most_flat);
+  }
 }
 
 // A pixel that shows as white whatever its noise counts only its linear error (at a tenth of
@@ -432,6 +477,27 @@ TEST(AdaptiveRender, CriterionTimeIsMeasuredForEveryScheme) {
     EXPECT_GT(stats.criterion_seconds, 0) << scheme;
     EXPECT_GT(stats.pixel_seconds, stats.criterion_seconds) << scheme;
   }
+}
+
+// At 32x32 the budgeted tree's phases split the highest leaves of four tiles: every split on
+// the edge column (4096 / 24 = 170.7, so 171 splits of the 224 that take its 32 pixels to
+// depth 4), and one and two threads give the same image.
+TEST(AdaptiveRender, TreeTargetSppIsSharedAmongTilesAndDeterministic) {
+  std::vector<Parameter> params{string_param("scheme", "tree"), float_param("targetspp", 12)};
+  Scene one = make_scene("adaptive", params, kTiledRes),
+        two = make_scene("adaptive", params, kTiledRes);
+  RenderStats s1 = render(one, 1), s2 = render(two, 2);
+  EXPECT_EQ(s1.camera_samples, 8u * kTiledRes * kTiledRes + 171 * 24);
+  EXPECT_EQ(s2.camera_samples, s1.camera_samples);
+  for (int y = 0; y < kTiledRes; ++y)
+    for (int x = 0; x < kTiledRes; ++x) {
+      const int n = one.film->pixel_samples({x, y});
+      if (x != kTiledEdgeColumn) {
+        EXPECT_EQ(n, 8) << x << " " << y;
+      }
+      EXPECT_EQ(n, two.film->pixel_samples({x, y}));
+      EXPECT_EQ(one.film->pixel_rgb({x, y}), two.film->pixel_rgb({x, y}));
+    }
 }
 
 }  // namespace

@@ -20,16 +20,15 @@ constexpr double kOwnWeight = 0.125;
 // left thesis-rt as it was; 0.03 lowered the office's linear MSE by 31% for +1.6% RMSEa.
 constexpr double kLinearWeight = 0.01;
 
-// n^p for the criteria's count powers without pow() at every batch (1, 1/2 and 0 are all
-// that the criteria declare; others still work).
+
+}  // namespace
+
 double count_factor(int n, float p) {
   if (p == 1) return n;
   if (p == 0.5f) return std::sqrt(double(n));
   if (p == 0) return 1;
   return std::pow(double(n), double(p));
 }
-
-}  // namespace
 
 double robust_mean(const ValueStats& v) {
   if (v.count < 2) return v.mean();

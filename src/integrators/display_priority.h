@@ -51,6 +51,10 @@ void for_neighbourhood(int width, int height, int i, F f) {
                        [&](int nx, int ny) { f(ny * width + nx); });
 }
 
+// n^p for the criteria's count powers without pow() at every batch (1, 1/2 and 0 are all
+// that the criteria declare; others still work).
+double count_factor(int n, float p);
+
 // The mean without the largest value (the plain mean for fewer than two values).
 double robust_mean(const ValueStats& v);
 

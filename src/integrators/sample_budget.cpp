@@ -48,14 +48,21 @@ std::vector<int> proportional_shares(const std::vector<double>& weights, long lo
 
 std::vector<double> equal_priority_counts(const std::vector<float>& spread,
                                           const std::vector<int>& have, int max_spp,
-                                          long long total) {
-  std::vector<double> low(spread.size());
-  for (size_t i = 0; i < spread.size(); ++i) low[i] = double(std::min(have[i], max_spp));
+                                          long long total, float power) {
+  // value = spread / n^power >= lambda is n <= (spread / lambda)^(1/power) = level /
+  // lambda^(1/power) with level = spread^(1/power): a bisection on lambda^(1/power).
+  const bool step = !(power > 0);
+  std::vector<double> low(spread.size()), level(spread.size());
+  for (size_t i = 0; i < spread.size(); ++i) {
+    low[i] = double(std::min(have[i], max_spp));
+    level[i] = step ? double(spread[i]) : std::pow(double(spread[i]), 1.0 / double(power));
+  }
   auto counts_at = [&](double lambda, std::vector<double>* out) {
     const double inverse = 1 / lambda;
     double sum = 0;
     for (size_t i = 0; i < spread.size(); ++i) {
-      const double n = std::clamp(double(spread[i]) * inverse, low[i], double(max_spp));
+      const double n = step ? (level[i] > lambda ? double(max_spp) : low[i])
+                            : std::clamp(level[i] * inverse, low[i], double(max_spp));
       sum += n;
       if (out) (*out)[i] = n;
     }
@@ -64,8 +71,8 @@ std::vector<double> equal_priority_counts(const std::vector<float>& spread,
   // The sum falls as lambda grows; bisect on log lambda between a level where every pixel
   // with a spread is at max_spp and one where every pixel keeps what it has, until lambda is
   // known to 1e-9 of itself (each count then to 1e-9 of it: far below one sample).
-  const float largest = spread.empty() ? 0 : *std::max_element(spread.begin(), spread.end());
-  double lo = std::log(1e-30), hi = std::log(std::max(double(largest), 1e-30)) + 1;
+  const double largest = level.empty() ? 0 : *std::max_element(level.begin(), level.end());
+  double lo = std::log(1e-30), hi = std::log(std::max(largest, 1e-30)) + 1;
   while (hi - lo > 1e-9) {
     const double mid = 0.5 * (lo + hi);
     (counts_at(std::exp(mid), nullptr) > double(total) ? lo : hi) = mid;
