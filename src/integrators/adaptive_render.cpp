@@ -174,8 +174,8 @@ class AdaptiveRenderer {
   template <typename F>
   void parallel_tiles(const std::vector<int>& shares, F f);
   // The preset's ranking value of pixel (x, y) while its tile is refined: the display
-  // priority, the cycles preset's 3x3 maximum (neighbours in other tiles with their values at
-  // the phase's start, frozen_) or the criterion's value.
+  // priority, the cycles preset's dilated value (neighbours in other tiles with their spreads
+  // at the phase's start, frozen_) or the criterion's value.
   float rank(int x, int y) const;
   // The power of n that the ranking value falls with at a fixed spread.
   float rank_power() const { return display_ ? 1.0f : s_.criterion->count_power(); }
@@ -307,7 +307,7 @@ void AdaptiveRenderer::first_pass() {
 
 void AdaptiveRenderer::run_batch_threshold() {
   // Each pixel asks on its own samples alone: no rounds, each pixel refined to the end on one
-  // thread (its samples are those the rounds gave it, so the image is the same).
+  // thread (its samples are those that rounds over the image would give it).
   states_.assign(size_t(pixel_count_), PixelState(quantities_));
   parallel(all_pixels(), [&](Worker& w, int i) {
     const PixelState& st = states_[size_t(i)];

@@ -50,7 +50,7 @@
 // keeps only the pixels being refined; with targetspp it keeps every sample of the image until
 // the budget is spent (about 31 bytes per sample: 20 for the sample, 4 for its filter weight,
 // 2 for its cell, about 5 in the nodes' index lists), since any leaf may still be split in a
-// later round.
+// later phase.
 #pragma once
 
 #include "integrators/ray_integrator.h"
