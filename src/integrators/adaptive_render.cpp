@@ -49,19 +49,6 @@ bool higher(const SplitCandidate& a, const SplitCandidate& b) {
   return a.pixel != b.pixel ? a.pixel < b.pixel : a.leaf < b.leaf;
 }
 
-struct Worker {
-  std::unique_ptr<Sampler> sampler;
-  ScratchBuffer scratch;
-  RayCounters counters;
-  uint64_t rejected = 0;
-  double criterion_seconds = 0;
-  double pixel_seconds = 0;
-  unsigned evaluations = 0;
-  std::vector<float> weights;  // tree: the film-filter weights of the pixel being finished
-  GridMax rank;              // batch: the ranking values of the tile being refined
-  std::vector<SplitCandidate> splits;  // tree: the leaves of the tile being refined
-};
-
 struct PixelState {
   explicit PixelState(Quantities q) : summary(q) {}
   NodeSummary summary;
@@ -97,6 +84,68 @@ struct PixelTree {
   NodeSummary all{kNoQuantities};  // with maps: every sample, at full precision
 };
 
+// The Morton (z-order) code of a cell of the pixel's grid: x's and y's 8 bits interleaved.
+int morton(int x, int y) {
+  auto spread = [](unsigned v) {
+    v = (v | (v << 4)) & 0x0f0fu;
+    v = (v | (v << 2)) & 0x3333u;
+    return (v | (v << 1)) & 0x5555u;
+  };
+  return int(spread(unsigned(x)) | (spread(unsigned(y)) << 1));
+}
+
+// A pixel tree's samples grouped by leaf, each leaf's in index order (finish_tree sums them
+// so). A quadtree's leaves, ordered by the Morton codes of their first cells, cover
+// consecutive runs of the cells' codes, so a sample's leaf is the last one whose code is not
+// above its own: a search among the leaves instead of a scan of the samples per leaf.
+class LeafGroups {
+ public:
+  void group(const PixelTree& tree);
+  // The samples of leaf l, by index.
+  const int* begin(int l) const { return order_.data() + first_[size_t(l)]; }
+  const int* end(int l) const { return order_.data() + first_[size_t(l) + 1]; }
+
+ private:
+  std::vector<std::pair<int, int>> codes_;  // (Morton code, leaf)
+  std::vector<int> leaf_, order_, first_, next_;  // by sample, grouped, by leaf
+};
+
+void LeafGroups::group(const PixelTree& tree) {
+  const int leaves = int(tree.leaves.size()), n = int(tree.samples.size());
+  codes_.clear();
+  for (int l = 0; l < leaves; ++l)
+    codes_.push_back({morton(tree.leaves[size_t(l)].x, tree.leaves[size_t(l)].y), l});
+  std::sort(codes_.begin(), codes_.end());
+  leaf_.resize(size_t(n));
+  first_.assign(size_t(leaves) + 1, 0);
+  for (int k = 0; k < n; ++k) {
+    const TreeSample& t = tree.samples[size_t(k)];
+    const auto after = std::upper_bound(codes_.begin(), codes_.end(),
+                                        std::make_pair(morton(t.cell_x, t.cell_y), leaves));
+    leaf_[size_t(k)] = std::prev(after)->second;
+    ++first_[size_t(leaf_[size_t(k)]) + 1];
+  }
+  for (int l = 0; l < leaves; ++l) first_[size_t(l) + 1] += first_[size_t(l)];
+  order_.resize(size_t(n));
+  next_.assign(first_.begin(), first_.end() - 1);
+  for (int k = 0; k < n; ++k) order_[size_t(next_[size_t(leaf_[size_t(k)])]++)] = k;
+}
+
+struct Worker {
+  std::unique_ptr<Sampler> sampler;
+  ScratchBuffer scratch;
+  RayCounters counters;
+  uint64_t rejected = 0;
+  double criterion_seconds = 0;
+  double pixel_seconds = 0;
+  unsigned evaluations = 0;
+  std::vector<int> inside[4];  // tree: the samples of a leaf being split in its quadrants
+  std::vector<float> weights;  // tree: the film-filter weights of the pixel being finished
+  LeafGroups groups;           // tree: the samples of the pixel being finished, by leaf
+  GridMax rank;              // batch: the ranking values of the tile being refined
+  std::vector<SplitCandidate> splits;  // tree: the leaves of the tile being refined
+};
+
 class AdaptiveRenderer {
  public:
   AdaptiveRenderer(const RayIntegrator& integrator, Scene& scene, const AdaptiveSampling& s,
@@ -117,7 +166,9 @@ class AdaptiveRenderer {
                     (display_ ? kLuminanceMoments : kNoQuantities)),
         reads_first_hit_(quantities_ & (kGeometryStats | kDepthRange)),
         workers_([&] {
-          return Worker{s.base->clone(), ScratchBuffer(), {}, 0, 0, 0, 0, {}, GridMax(), {}};
+          Worker w;
+          w.sampler = s.base->clone();
+          return w;
         }),
         progress_(budget(), "render", options.quiet, options.progress) {}
 
@@ -192,9 +243,10 @@ class AdaptiveRenderer {
   // Splits `share` leaves of the tile's trees, the next always the highest-valued one.
   void split_tile(Worker& w, const Tile& t, int share, std::vector<PixelTree>& trees);
   int node_size(int level) const { return (1 << s_.max_depth) >> (level - 1); }  // cells
-  // Fills a new node with N_s^r samples (those of its parent inside it count) and
-  // evaluates it.
-  void fill_node(Worker& w, Point2i pixel, PixelTree& tree, TreeLeaf& leaf);
+  // Fills a new node with N_s^r samples (`inside`, those of its parent inside it by index,
+  // count) and evaluates it.
+  void fill_node(Worker& w, Point2i pixel, PixelTree& tree, TreeLeaf& leaf,
+                 const std::vector<int>& inside);
   // Sample k of the tree as the criteria see it.
   CriterionSample tree_sample(const PixelTree& tree, size_t k) const;
   void plant_tree(Worker& w, Point2i pixel, PixelTree& tree);  // the root leaf only
@@ -486,16 +538,17 @@ CriterionSample AdaptiveRenderer::tree_sample(const PixelTree& tree, size_t k) c
   return cs;
 }
 
-void AdaptiveRenderer::fill_node(Worker& w, Point2i pixel, PixelTree& tree, TreeLeaf& leaf) {
+void AdaptiveRenderer::fill_node(Worker& w, Point2i pixel, PixelTree& tree, TreeLeaf& leaf,
+                                 const std::vector<int>& inside) {
   // N_s^r / 4 samples in each quadrant: the parent's samples there count, new ones fill the
-  // rest. A scan of the pixel's samples (at most maxspp cells of two bytes) finds them: an
-  // index list per node cost more memory than the samples.
-  const int per_quadrant = s_.node_samples / 4, size = node_size(leaf.level), half = size / 2;
+  // rest.
+  const int per_quadrant = s_.node_samples / 4, half = node_size(leaf.level) / 2;
   const float grid = float(1 << s_.max_depth);
   int have[4] = {0, 0, 0, 0};
-  for (const TreeSample& t : tree.samples)
-    if (in_node(t, leaf.x, leaf.y, size))
-      ++have[(t.cell_x >= leaf.x + half) + 2 * (t.cell_y >= leaf.y + half)];
+  for (int k : inside) {
+    const TreeSample& t = tree.samples[size_t(k)];
+    ++have[(t.cell_x >= leaf.x + half) + 2 * (t.cell_y >= leaf.y + half)];
+  }
   const int first = int(tree.samples.size());
   Sampler& sampler = *w.sampler;
   const bool keep_hits = s_.criterion->quantities() & (kGeometryStats | kDepthRange);
@@ -518,9 +571,11 @@ void AdaptiveRenderer::fill_node(Worker& w, Point2i pixel, PixelTree& tree, Tree
   }
   const int traced = int(tree.samples.size()) - first;
   if (traced > 0) tree.runs.push_back({first, leaf.level});
+  // In index order, as a scan of the pixel's samples would add them: the parent's, then the
+  // new ones.
   NodeSummary summary(s_.criterion->quantities());
-  for (size_t k = 0; k < tree.samples.size(); ++k)
-    if (in_node(tree.samples[k], leaf.x, leaf.y, size)) summary.add(tree_sample(tree, k));
+  for (int k : inside) summary.add(tree_sample(tree, size_t(k)));
+  for (size_t k = size_t(first); k < tree.samples.size(); ++k) summary.add(tree_sample(tree, k));
   leaf.value = evaluate(w, summary, leaf.level);
   progress_.update(traced);
 }
@@ -532,16 +587,26 @@ void AdaptiveRenderer::plant_tree(Worker& w, Point2i pixel, PixelTree& tree) {
   tree.leaves.clear();
   tree.all = NodeSummary(maps_ ? quantities_ : kNoQuantities);
   TreeLeaf root{0, 0, 1, 0};
-  fill_node(w, pixel, tree, root);
+  w.inside[0].clear();
+  fill_node(w, pixel, tree, root, w.inside[0]);
   tree.leaves.push_back(root);
 }
 
 void AdaptiveRenderer::split_leaf(Worker& w, Point2i pixel, PixelTree& tree, size_t l) {
   const TreeLeaf parent = tree.leaves[l];
-  const int half = node_size(parent.level) / 2;
+  const int size = node_size(parent.level), half = size / 2;
+  // One scan of the pixel's samples (at most maxspp cells of two bytes) finds the parent's
+  // samples in each quadrant: an index list kept per node cost more memory than the samples.
+  for (std::vector<int>& in : w.inside) in.clear();
+  for (size_t k = 0; k < tree.samples.size(); ++k) {
+    const TreeSample& t = tree.samples[k];
+    if (in_node(t, parent.x, parent.y, size))
+      w.inside[(t.cell_x >= parent.x + half) + 2 * (t.cell_y >= parent.y + half)].push_back(
+          int(k));
+  }
   for (int q = 0; q < 4; ++q) {
     TreeLeaf child{parent.x + (q & 1) * half, parent.y + (q >> 1) * half, parent.level + 1, 0};
-    fill_node(w, pixel, tree, child);
+    fill_node(w, pixel, tree, child, w.inside[q]);
     if (q == 0)
       tree.leaves[l] = child;
     else
@@ -566,13 +631,16 @@ void AdaptiveRenderer::finish_tree(Worker& w, int i, const PixelTree& tree) {
   const Point2i pixel = pixel_of(i);
   const int n = int(tree.samples.size());
   // The film-filter weights, traced again: the sampler gives sample k the same offset u in
-  // its quadrant as when it was traced (fill_node), the run its quadrant's size.
+  // its quadrant as when it was traced (fill_node), the run its quadrant's size. A filter
+  // whose weights are all 1 needs none of this (a third of the tree's own time with box).
   std::vector<float>& weights = w.weights;
   weights.resize(size_t(n));
   Sampler& sampler = *w.sampler;
   const float grid = float(1 << s_.max_depth);
+  const bool unit = film_.filter().unit_weights();
+  if (unit) std::fill(weights.begin(), weights.end(), 1.0f);
   size_t run = 0;
-  for (int k = 0; k < n; ++k) {
+  for (int k = 0; k < n && !unit; ++k) {
     while (run + 1 < tree.runs.size() && tree.runs[run + 1].first <= k) ++run;
     const int half = node_size(tree.runs[run].level) / 2;
     const TreeSample& t = tree.samples[size_t(k)];
@@ -586,18 +654,16 @@ void AdaptiveRenderer::finish_tree(Worker& w, int i, const PixelTree& tree) {
   // samples; a node the mean of its children, so the pixel is the measure-weighted sum of its
   // leaves, of the filter-weighted colours over that of the weights (the film's own ratio;
   // with the box filter every weight is 1 and this is the thesis' pixel mean).
+  w.groups.group(tree);
   RGB sum(0);
   double weight_sum = 0;
-  for (const TreeLeaf& leaf : tree.leaves) {
-    const float measure = 1.0f / float(1 << (2 * (leaf.level - 1)));
-    const int size = node_size(leaf.level);
-    for (int k = 0; k < n; ++k) {
-      const TreeSample& t = tree.samples[size_t(k)];
-      if (!in_node(t, leaf.x, leaf.y, size)) continue;
-      const RGB c = t.color();
+  for (int l = 0; l < int(tree.leaves.size()); ++l) {
+    const float measure = 1.0f / float(1 << (2 * (tree.leaves[size_t(l)].level - 1)));
+    for (const int* k = w.groups.begin(l); k != w.groups.end(l); ++k) {
+      const RGB c = tree.samples[size_t(*k)].color();
       const RGB film = is_valid_radiance(c) ? c : RGB(0);
-      sum += film_.clamp_sample(film) * (weights[size_t(k)] * measure);
-      weight_sum += double(weights[size_t(k)]) * measure;
+      sum += film_.clamp_sample(film) * (weights[size_t(*k)] * measure);
+      weight_sum += double(weights[size_t(*k)]) * measure;
     }
   }
   const RGB value = weight_sum != 0 ? sum / float(weight_sum) : RGB(0);
