@@ -687,16 +687,22 @@ void AdaptiveRenderer::split_tile(Worker& w, const Tile& t, int share,
   std::vector<SplitCandidate>& heap = w.splits;
   heap.clear();
   auto lower = [](const SplitCandidate& a, const SplitCandidate& b) { return higher(b, a); };
-  auto push = [&](int i, size_t l) {
+  auto add = [&](int i, size_t l) {
     const TreeLeaf& leaf = trees[size_t(i)].leaves[l];
-    if (leaf.level >= s_.max_depth) return;
+    if (leaf.level >= s_.max_depth) return false;
     heap.push_back({leaf.value, i, int(l)});
-    std::push_heap(heap.begin(), heap.end(), lower);
+    return true;
   };
+  auto push = [&](int i, size_t l) {
+    if (add(i, l)) std::push_heap(heap.begin(), heap.end(), lower);
+  };
+  // Built at once (linear, against a push per leaf): the order is total, so the leaves come
+  // off in the same order whatever the heap's layout.
   for (int y = t.y0; y < t.y1; ++y)
     for (int x = t.x0; x < t.x1; ++x)
       for (size_t l = 0; l < trees[size_t(y * width_ + x)].leaves.size(); ++l)
-        push(y * width_ + x, l);
+        add(y * width_ + x, l);
+  std::make_heap(heap.begin(), heap.end(), lower);
   for (; share > 0 && !heap.empty(); --share) {
     std::pop_heap(heap.begin(), heap.end(), lower);
     const SplitCandidate split = heap.back();
