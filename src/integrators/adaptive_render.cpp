@@ -526,6 +526,12 @@ void AdaptiveRenderer::finish_summaries(F contrast) {
 
 // ---- tree --------------------------------------------------------------------------------
 
+// The quadrant (0-3, x then y) of the node at (nx, ny) with `half` cells a side that holds
+// the sample's cell.
+int quadrant(const TreeSample& s, int nx, int ny, int half) {
+  return (s.cell_x >= nx + half) + 2 * (s.cell_y >= ny + half);
+}
+
 // Whether the sample's cell lies in the node of `size` cells at (nx, ny).
 bool in_node(const TreeSample& s, int nx, int ny, int size) {
   return s.cell_x >= nx && s.cell_x < nx + size && s.cell_y >= ny && s.cell_y < ny + size;
@@ -545,10 +551,7 @@ void AdaptiveRenderer::fill_node(Worker& w, Point2i pixel, PixelTree& tree, Tree
   const int per_quadrant = s_.node_samples / 4, half = node_size(leaf.level) / 2;
   const float grid = float(1 << s_.max_depth);
   int have[4] = {0, 0, 0, 0};
-  for (int k : inside) {
-    const TreeSample& t = tree.samples[size_t(k)];
-    ++have[(t.cell_x >= leaf.x + half) + 2 * (t.cell_y >= leaf.y + half)];
-  }
+  for (int k : inside) ++have[quadrant(tree.samples[size_t(k)], leaf.x, leaf.y, half)];
   const int first = int(tree.samples.size());
   Sampler& sampler = *w.sampler;
   const bool keep_hits = s_.criterion->quantities() & (kGeometryStats | kDepthRange);
@@ -601,8 +604,7 @@ void AdaptiveRenderer::split_leaf(Worker& w, Point2i pixel, PixelTree& tree, siz
   for (size_t k = 0; k < tree.samples.size(); ++k) {
     const TreeSample& t = tree.samples[k];
     if (in_node(t, parent.x, parent.y, size))
-      w.inside[(t.cell_x >= parent.x + half) + 2 * (t.cell_y >= parent.y + half)].push_back(
-          int(k));
+      w.inside[quadrant(t, parent.x, parent.y, half)].push_back(int(k));
   }
   for (int q = 0; q < 4; ++q) {
     TreeLeaf child{parent.x + (q & 1) * half, parent.y + (q >> 1) * half, parent.level + 1, 0};
