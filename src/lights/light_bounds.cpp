@@ -38,9 +38,10 @@ float box_cone_cos(const Bounds3& b, const Point3& p, const Vec3& axis) {
 float LightBounds::importance(const Point3& p, const Normal3& n) const {
   Point3 pc = box.center();
   float dist2 = length_squared(p - pc);
+  float radius2 = length_squared(box.diagonal()) / 4;  // of the box's bounding sphere
   // Near a group's centre the inverse square law would explode (and starve its siblings): no
   // nearer than half its bounding sphere's radius.
-  float d2 = std::max(dist2, length_squared(box.diagonal()) / 16);
+  float d2 = std::max(dist2, radius2 / 4);
   if (!(d2 > 0)) return 0;  // p is the point light itself, which does not light it
 
   constexpr float kMax = std::numeric_limits<float>::max();  // sums of importances stay finite
@@ -49,7 +50,6 @@ float LightBounds::importance(const Point3& p, const Normal3& n) const {
   // Farther than its diameter from the box, the cone around the box's bounding sphere is
   // nearly as tight as the corners' and costs one square root instead of eight (most points
   // lit are far from most lights); nearer, the sphere would hold p and bound nothing.
-  float radius2 = length_squared(box.diagonal()) / 4;
   float cos_theta_b = dist2 > 4 * radius2 ? std::sqrt(1 - radius2 / dist2)
                                           : box_cone_cos(box, p, -wi);
   if (cos_theta_b <= -1) return std::min(phi / d2, kMax);

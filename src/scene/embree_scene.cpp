@@ -94,6 +94,27 @@ void user_occluded(const RTCOccludedFunctionNArguments* args) {
   }
 }
 
+// Embree's record of a ray to trace and of its (not yet found) hit.
+RTCRayHit ray_hit(const Point3& o, const Vec3& d, float tnear, float tfar, float time,
+                  unsigned id) {
+  RTCRayHit rh;
+  rh.ray.org_x = o.x;
+  rh.ray.org_y = o.y;
+  rh.ray.org_z = o.z;
+  rh.ray.dir_x = d.x;
+  rh.ray.dir_y = d.y;
+  rh.ray.dir_z = d.z;
+  rh.ray.tnear = tnear;
+  rh.ray.tfar = tfar;
+  rh.ray.time = time;
+  rh.ray.mask = ~0u;
+  rh.ray.id = id;
+  rh.ray.flags = 0;
+  rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+  rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+  return rh;
+}
+
 // For one-sided or alpha-masked triangle meshes (closest-hit and occlusion queries): Embree
 // offers each candidate hit, with the ray's tfar at its distance; a rejected hit lets
 // traversal go on behind it.
@@ -329,21 +350,8 @@ EmbreeScene::~EmbreeScene() = default;
 std::optional<SurfaceInteraction> EmbreeScene::intersect(const Ray& ray) const {
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
-  RTCRayHit rh;
-  rh.ray.org_x = ray.o.x;
-  rh.ray.org_y = ray.o.y;
-  rh.ray.org_z = ray.o.z;
-  rh.ray.dir_x = ray.d.x;
-  rh.ray.dir_y = ray.d.y;
-  rh.ray.dir_z = ray.d.z;
-  rh.ray.tnear = 0;  // rays leave surfaces already offset (SurfaceInteraction::spawn_ray)
-  rh.ray.tfar = ray.tmax;
-  rh.ray.time = ray.time;
-  rh.ray.mask = ~0u;
-  rh.ray.id = 0;
-  rh.ray.flags = 0;
-  rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-  rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+  // tnear 0: rays leave surfaces already offset (SurfaceInteraction::spawn_ray).
+  RTCRayHit rh = ray_hit(ray.o, ray.d, 0, ray.tmax, ray.time, 0);
   rtcIntersect1(impl_->world, &context, &rh);
   if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return std::nullopt;
 
@@ -386,19 +394,7 @@ std::optional<SurfaceInteraction> EmbreeScene::intersect(const Ray& ray) const {
 bool EmbreeScene::occluded(const Ray& ray) const {
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
-  RTCRay r;
-  r.org_x = ray.o.x;
-  r.org_y = ray.o.y;
-  r.org_z = ray.o.z;
-  r.dir_x = ray.d.x;
-  r.dir_y = ray.d.y;
-  r.dir_z = ray.d.z;
-  r.tnear = 0;
-  r.tfar = ray.tmax;
-  r.time = ray.time;
-  r.mask = ~0u;
-  r.id = 0;
-  r.flags = 0;
+  RTCRay r = ray_hit(ray.o, ray.d, 0, ray.tmax, ray.time, 0).ray;
   rtcOccluded1(impl_->world, &context, &r);
   return r.tfar < 0;  // Embree sets tfar to -inf on a hit
 }
@@ -413,23 +409,8 @@ void EmbreeScene::intersect_packet(std::span<const PacketRay> rays,
   context.flags = RTC_INTERSECT_CONTEXT_FLAG_INCOHERENT;
   std::array<RTCRayHit, kPacketSize> rh;
   const size_t n = std::min(rays.size(), size_t(kPacketSize));
-  for (size_t i = 0; i < n; ++i) {
-    RTCRayHit& r = rh[i];
-    r.ray.org_x = rays[i].o.x;
-    r.ray.org_y = rays[i].o.y;
-    r.ray.org_z = rays[i].o.z;
-    r.ray.dir_x = rays[i].d.x;
-    r.ray.dir_y = rays[i].d.y;
-    r.ray.dir_z = rays[i].d.z;
-    r.ray.tnear = rays[i].tnear;
-    r.ray.tfar = rays[i].tfar;
-    r.ray.time = 0;
-    r.ray.mask = ~0u;
-    r.ray.id = unsigned(i);
-    r.ray.flags = 0;
-    r.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-    r.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
-  }
+  for (size_t i = 0; i < n; ++i)
+    rh[i] = ray_hit(rays[i].o, rays[i].d, rays[i].tnear, rays[i].tfar, 0, unsigned(i));
   rtcIntersect1M(impl_->world, &context, rh.data(), unsigned(n), sizeof(RTCRayHit));
   for (size_t i = 0; i < n; ++i) {
     PacketHit& h = hits[i];
@@ -474,21 +455,7 @@ void EmbreeScene::intersect_every(const PacketRay& ray, std::vector<PacketHit>* 
   rtcInitIntersectContext(&every.context);
   every.context.filter = record_and_reject;
   every.hits = hits;
-  RTCRayHit r;
-  r.ray.org_x = ray.o.x;
-  r.ray.org_y = ray.o.y;
-  r.ray.org_z = ray.o.z;
-  r.ray.dir_x = ray.d.x;
-  r.ray.dir_y = ray.d.y;
-  r.ray.dir_z = ray.d.z;
-  r.ray.tnear = ray.tnear;
-  r.ray.tfar = ray.tfar;
-  r.ray.time = 0;
-  r.ray.mask = ~0u;
-  r.ray.id = 0;
-  r.ray.flags = 0;
-  r.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-  r.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+  RTCRayHit r = ray_hit(ray.o, ray.d, ray.tnear, ray.tfar, 0, 0);
   rtcIntersect1(impl_->world, &every.context, &r);
 }
 
