@@ -6,7 +6,10 @@
 # once, so each run also replays all the files the corpora hold. Prints one line per target
 # with its executions. TARGETS (space-separated names, default all) picks targets; FUZZ_SEED
 # (default 0: a new random seed each run) fixes libFuzzer's seed, so that a run can be repeated
-# with the same inputs.
+# with the same inputs. FUZZ_DETECT_LEAKS=0 turns libFuzzer's leak detection off: for long
+# campaigns of fuzz_image_reader, where OpenImageIO 2.4 leaks the error message of every reader
+# that fails (the library leak fuzz/lsan.supp suppresses), so that nearly every input is followed
+# by a full LeakSanitizer scan (about 2,000 inputs a second without it, 400 with).
 # Usage: scripts/run-fuzzers.sh BUILD SECONDS [RUNS]
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
@@ -63,7 +66,7 @@ for target in $targets; do
   esac
   log="$build/fuzz_$target.log"
   "$build/fuzz_$target" "$build/corpus/$target" "${dict[@]}" -max_total_time="$seconds" \
-    -runs="$runs" -seed="${FUZZ_SEED:-0}" -timeout=1 -rss_limit_mb=2048 -print_final_stats=1 \
+    -runs="$runs" -seed="${FUZZ_SEED:-0}" -detect_leaks="${FUZZ_DETECT_LEAKS:-1}" -timeout=1 -rss_limit_mb=2048 -print_final_stats=1 \
     -artifact_prefix="$build/$target-" \
     > "$log" 2>&1 || { tail -40 "$log"; echo "fuzz_$target: FAILED (log: $log)"; exit 1; }
   executions=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log")

@@ -14,6 +14,7 @@ namespace entropic {
 namespace {
 
 constexpr uint32_t kMagic = 20000630;        // 76 2f 31 01, little-endian
+constexpr uint32_t kTiledFlag = 0x200;       // the version field's bit 9 (a single-part file)
 constexpr uint32_t kMultipartFlag = 0x1000;  // the version field's bit 12
 
 int32_t little_endian_i32(const unsigned char* bytes) {
@@ -168,6 +169,11 @@ void check_exr_header(const std::string& path) {
         std::find_if(std::begin(kStandardAttributes), std::end(kStandardAttributes),
                      [&](const StandardAttribute& a) { return name == a.name; });
     if (standard != std::end(kStandardAttributes)) {
+      // OpenEXR's C++ library reads such a file as scanlines and ignores the tiles; its core
+      // library takes them for tiles, and OpenImageIO's reader over it then reads scanlines in
+      // chunks of no scanlines (a division by zero).
+      if (name == "tiles" && !multipart && !(version & kTiledFlag))
+        fail("describes tiles, but the file's version field says it has scanlines");
       if (type != standard->type || (standard->size != 0 && size != standard->size))
         fail(standard->size == 0
                  ? fmt::format("is not a {}", standard->type)

@@ -197,6 +197,45 @@ std::unique_ptr<OIIO::ImageInput> open_image_input(const std::string& path) {
   return in;
 }
 
+namespace {
+
+// Reads every pixel as `type`, channels interleaved. OpenImageIO's read_image converts from the
+// file's formats through a buffer of about 64 MB whatever the image's size (its read_scanlines
+// chunks), which under AddressSanitizer is most of a small texture's cost; so the file's own
+// formats are read as they are and converted here with OpenImageIO's own conversions (the
+// same values), allocating only the image's bytes.
+void read_pixels(OIIO::ImageInput& in, const std::string& path, OIIO::TypeDesc type, void* out) {
+  const OIIO::ImageSpec& spec = in.spec();
+  const int nch = spec.nchannels;
+  if (spec.channelformats.empty() && spec.format == type) {
+    if (!in.read_image(0, 0, 0, nch, type, out)) throw_io_error("read", path, in.geterror());
+    return;
+  }
+  std::vector<std::byte> native(spec.image_bytes(/*native=*/true));
+  if (!in.read_image(0, 0, 0, nch, OIIO::TypeDesc::UNKNOWN, native.data()))
+    throw_io_error("read", path, in.geterror());
+  const size_t pixels = size_t(spec.width) * size_t(spec.height);
+  bool ok = true;
+  if (spec.channelformats.empty()) {
+    ok = OIIO::convert_pixel_values(spec.format, native.data(), type, out, int(pixels * nch));
+  } else {  // a format per channel (OpenEXR), packed in the file's order
+    const auto native_pixel = OIIO::stride_t(spec.pixel_bytes(/*native=*/true));
+    const auto out_pixel = OIIO::stride_t(type.size() * size_t(nch));
+    size_t offset = 0;
+    for (int c = 0; ok && c < nch; ++c) {
+      OIIO::TypeDesc format = spec.channelformats[size_t(c)];
+      ok = OIIO::convert_image(1, spec.width, spec.height, 1, native.data() + offset, format,
+                               native_pixel, OIIO::AutoStride, OIIO::AutoStride,
+                               static_cast<std::byte*>(out) + size_t(c) * type.size(), type,
+                               out_pixel, out_pixel * spec.width, OIIO::AutoStride);
+      offset += format.size();
+    }
+  }
+  if (!ok) throw_io_error("read", path, fmt::format("no conversion of its pixels to {}", type));
+}
+
+}  // namespace
+
 Image read_image(const std::string& path, ImageFileDecoding* decoding) {
   note_input_file(path);
   auto in = open_image_input(path);
@@ -204,9 +243,20 @@ Image read_image(const std::string& path, ImageFileDecoding* decoding) {
   if (spec.width < 1 || spec.height < 1 || spec.nchannels < 1)
     throw_io_error("read", path, fmt::format("its header gives {}x{} pixels of {} channels",
                                              spec.width, spec.height, spec.nchannels));
-  // Floats for the image and 16-bit integers while reading: checked before allocating, since a
-  // header of a few bytes can claim any size.
-  double bytes = 6.0 * double(spec.width) * double(spec.height) * double(spec.nchannels);
+  // A volume (OpenVDB's, read through the .vdb extension) would be read as `depth` images into
+  // the space of one. (Not tested: no writer here makes a volume, and OpenImageIO reads TIFF's
+  // ImageDepth tag as depth 1.)
+  if (spec.depth != 1)
+    throw_io_error("read", path, fmt::format("it is a volume of depth {}, not an image", spec.depth));
+  // Floats for the image, 16-bit integers while reading integer files, and the file's own values
+  // where they are converted: checked before allocating, since a header of a few bytes can
+  // claim any size.
+  const bool floating = spec.format.is_floating_point();
+  const OIIO::TypeDesc type = floating ? OIIO::TypeDesc::FLOAT : OIIO::TypeDesc::UINT16;
+  const bool converted = !spec.channelformats.empty() || spec.format != type;
+  double pixel_bytes = (floating ? 4.0 : 6.0) * spec.nchannels +
+                       (converted ? double(spec.pixel_bytes(/*native=*/true)) : 0.0);
+  double bytes = pixel_bytes * double(spec.width) * double(spec.height);
   if (auto shortfall = memory_shortfall(bytes))
     throw_io_error("read", path, fmt::format("its {}x{} pixels of {} channels would need {}",
                                              spec.width, spec.height, spec.nchannels, *shortfall));
@@ -217,14 +267,12 @@ Image read_image(const std::string& path, ImageFileDecoding* decoding) {
   Image image(spec.width, spec.height, names);
   const int nch = spec.nchannels;
 
-  if (spec.format.is_floating_point()) {
-    if (!in->read_image(0, 0, 0, nch, OIIO::TypeDesc::FLOAT, image.data().data()))
-      throw_io_error("read", path, in->geterror());
+  if (floating) {
+    read_pixels(*in, path, type, image.data().data());
     return image;
   }
   std::vector<uint16_t> raw(image.data().size());
-  if (!in->read_image(0, 0, 0, nch, OIIO::TypeDesc::UINT16, raw.data()))
-    throw_io_error("read", path, in->geterror());
+  read_pixels(*in, path, type, raw.data());
   const bool linear = is_linear_colorspace(spec);
   if (decoding) *decoding = {true, !linear, spec.alpha_channel};
   const auto& table = srgb_decode_table16();

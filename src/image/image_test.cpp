@@ -161,6 +161,26 @@ TEST_F(ImageFiles, EightBitFileMarkedLinearIsNotDecoded) {
   EXPECT_FLOAT_EQ(back.at(0, 0, 2), 1.0f);
 }
 
+// A file whose channels have different formats (OpenEXR: half and float) converts channel by
+// channel: every value exact.
+TEST_F(ImageFiles, ExrWithAFormatPerChannelReadsEveryValue) {
+  OIIO::ImageSpec spec(3, 2, 2, OIIO::TypeDesc::FLOAT);
+  spec.channelformats = {OIIO::TypeDesc::HALF, OIIO::TypeDesc::FLOAT};
+  spec.channelnames = {"R", "Z"};
+  // Interleaved floats; the R values are halves exactly.
+  const float pixels[12] = {0.5f, 1e-7f, 2.0f, 3.25f, -1.5f, 1e9f, 0.0f, 7.0f, 0.125f, -2e-5f,
+                            1024.0f, 0.3f};
+  auto out = OIIO::ImageOutput::create(path("mixed.exr"));
+  ASSERT_TRUE(out && out->open(path("mixed.exr"), spec) &&
+              out->write_image(OIIO::TypeDesc::FLOAT, pixels) && out->close());
+  Image back = read_image(path("mixed.exr"));
+  ASSERT_EQ(back.channel_count(), 2);
+  for (int i = 0; i < 6; ++i) {
+    EXPECT_EQ(back.at(i % 3, i / 3, 0), pixels[2 * i]) << i;
+    EXPECT_EQ(back.at(i % 3, i / 3, 1), pixels[2 * i + 1]) << i;
+  }
+}
+
 // A name the file system cannot take is the reader's error about that file (std::filesystem's
 // throwing checks reported "filesystem error: status: File name too long" instead).
 TEST_F(ImageFiles, NameTooLongIsAReadError) {
@@ -264,8 +284,9 @@ TEST_F(ImageFiles, ExrAttributeLargerThanTheFileIsAnError) {
 // Standard attributes are checked as OpenEXR's C++ library does (a displayWindow of another
 // type crashed OpenImageIO's reader over the core library), and windows must not be empty.
 TEST_F(ImageFiles, ExrStandardAttributesOfTheWrongTypeOrEmptyAreErrors) {
-  auto header_with = [&](const std::string& attribute) {
-    return le32(20000630) + le32(2) + attribute + std::string(64, '\0');
+  // Version 2, single-part; 0x202 marks the part tiled.
+  auto header_with = [&](const std::string& attribute, uint32_t version = 2) {
+    return le32(20000630) + le32(version) + attribute + std::string(64, '\0');
   };
   std::string prefix = "cannot read image '" + path("bad.exr") + "': its OpenEXR attribute ";
   EXPECT_EQ(read_error(header_with(std::string("displayWindow\0box@2i\0", 21) + le32(16) +
@@ -274,9 +295,13 @@ TEST_F(ImageFiles, ExrStandardAttributesOfTheWrongTypeOrEmptyAreErrors) {
   EXPECT_EQ(read_error(header_with(std::string("dataWindow\0box2i\0", 17) + le32(16) + le32(0) +
                                 le32(0) + le32(uint32_t(-1)) + le32(3))),
             prefix + "'dataWindow' gives a window of 0 x 4 pixels");
-  EXPECT_EQ(read_error(header_with(std::string("tiles\0tiledesc\0", 15) + le32(9) + le32(0) +
-                                le32(4) + std::string(1, '\0'))),
+  const std::string tiles = std::string("tiles\0tiledesc\0", 15) + le32(9);
+  EXPECT_EQ(read_error(header_with(tiles + le32(0) + le32(4) + '\0', 0x202)),
             prefix + "'tiles' gives tiles of 0 x 4 pixels");
+  // Tiles in a scanline file (a fuzzing reproducer: OpenImageIO's reader over the core library
+  // divided by zero, SIGFPE, in a Release build too).
+  EXPECT_EQ(read_error(header_with(tiles + le32(4) + le32(4) + '\0')),
+            prefix + "'tiles' describes tiles, but the file's version field says it has scanlines");
   // A million scanlines without compression are a million chunks: 8 MB of offsets in 64 bytes.
   std::string tall = std::string("dataWindow\0box2i\0", 17) + le32(16) + le32(0) + le32(0) +
                      le32(0) + le32(999999);
@@ -351,9 +376,10 @@ TEST_F(ImageFiles, AHeaderClaimingMoreThanMemoryIsAnError) {
     read_image(file);
     FAIL();
   } catch (const std::runtime_error& e) {
-    // 10^10 pixels x 3 channels x 6 bytes = 1.8e11 bytes = 167.6 GiB.
+    // 10^10 pixels x 3 channels x 7 bytes (a float, a 16-bit integer while reading and the
+    // file's 8 bits) = 2.1e11 bytes = 195.6 GiB.
     EXPECT_EQ(std::string(e.what()).rfind("cannot read image '" + file + "': its 100000x100000 "
-                                          "pixels of 3 channels would need about 167.6 GiB, more "
+                                          "pixels of 3 channels would need about 195.6 GiB, more "
                                           "than this machine's ", 0), 0u)
         << e.what();
   }
