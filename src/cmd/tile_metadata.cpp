@@ -5,7 +5,6 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <set>
 #include <sstream>
 #include <stdexcept>
 #include <vector>
@@ -27,10 +26,8 @@ std::string fingerprint(const std::string& bytes) {
 // Of the contents, not the paths: a cluster's nodes may mount the scene elsewhere. Sorted, since
 // meshes and textures load in parallel.
 std::string scene_fingerprint() {
-  std::set<std::string> paths;
-  for (const std::string& p : input_files()) paths.insert(p);
   std::vector<std::string> files;
-  for (const std::string& p : paths) files.push_back(fingerprint(read_file(p)));
+  for (const std::string& p : input_files()) files.push_back(fingerprint(read_file(p)));
   std::sort(files.begin(), files.end());
   std::string all;
   for (const std::string& f : files) all += f;

@@ -1,10 +1,13 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 
 #include "core/color.h"
+#include "core/error.h"
+#include "core/file_path.h"
 #include "core/memory.h"
 #include "core/param_dict.h"
 #include "core/registry.h"
@@ -83,6 +86,35 @@ TEST(ParamDict, TakeUndeclaredForwardsTheRest) {
   }
   EXPECT_FLOAT_EQ(rest.get_float("epsilon", 1), 0.5f);
   EXPECT_THROW(rest.report_unused(), SceneError);  // "delta" unread by the receiver
+}
+
+// Each distinct warning is shown once, and after kMaxDistinctWarnings of them there is one line
+// saying so and no more (the texts are remembered: a bound keeps that memory bounded).
+TEST(Warnings, EachOnceAndBoundedInNumber) {
+  const FileLoc loc{source_file("w.pbrt"), 3, 5};
+  testing::internal::CaptureStderr();
+  warning(loc, "first");
+  warning(loc, "first");
+  EXPECT_EQ(testing::internal::GetCapturedStderr(), "w.pbrt:3:5: warning: first\n");
+  testing::internal::CaptureStderr();
+  for (size_t i = 1; i < kMaxDistinctWarnings + 5; ++i) warning(loc, fmt::format("number {}", i));
+  std::string shown = testing::internal::GetCapturedStderr();
+  EXPECT_EQ(size_t(std::count(shown.begin(), shown.end(), '\n')), kMaxDistinctWarnings);
+  EXPECT_NE(shown.find("w.pbrt:3:5: warning: number 9999\n"), std::string::npos);
+  EXPECT_EQ(shown.find("number 10000"), std::string::npos);
+  EXPECT_TRUE(shown.ends_with("warning: 10000 different warnings shown; no more will be\n"))
+      << shown.substr(shown.size() - 200);
+}
+
+// A file read many times is one input file (a fuzzer reads the same name millions of times).
+TEST(InputFiles, EachPathOnceSorted) {
+  note_input_file("b.png");
+  note_input_file("a.pbrt");
+  note_input_file("b.png");
+  std::vector<std::string> files = input_files();  // (other tests of this process may add some)
+  EXPECT_EQ(std::count(files.begin(), files.end(), "b.png"), 1);
+  EXPECT_EQ(std::count(files.begin(), files.end(), "a.pbrt"), 1);
+  EXPECT_TRUE(std::is_sorted(files.begin(), files.end()));
 }
 
 TEST(Transform, InverseAndLookAt) {

@@ -49,7 +49,15 @@ void warning(const FileLoc& loc, const std::string& message) {
   static std::set<std::string> seen;
   std::string text = diagnostic(loc, "warning", message);
   std::lock_guard lock(mutex);
-  if (seen.insert(text).second) fmt::print(stderr, "{}\n", text);
+  // The texts shown are remembered to show each once; a bound keeps their memory (and the
+  // terminal) bounded when a generated scene warns at every line, or a long-lived process (a
+  // fuzzer) reads millions of inputs.
+  if (seen.size() == kMaxDistinctWarnings) return;
+  if (!seen.insert(text).second) return;
+  fmt::print(stderr, "{}\n", text);
+  if (seen.size() == kMaxDistinctWarnings)
+    fmt::print(stderr, "warning: {} different warnings shown; no more will be\n",
+               kMaxDistinctWarnings);
 }
 
 }  // namespace entropic

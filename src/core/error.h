@@ -53,7 +53,8 @@ template <typename... Args>
 }
 
 // Prints "file:line:col: warning: message" and the include chain as SceneError does, on
-// stderr (once per distinct text).
+// stderr (once per distinct text, and no more after kMaxDistinctWarnings texts).
+inline constexpr size_t kMaxDistinctWarnings = 10000;
 void warning(const FileLoc& loc, const std::string& message);
 
 template <typename... Args>

@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <mutex>
+#include <set>
 
 namespace entropic {
 
@@ -21,20 +22,22 @@ std::string resolve_path(const std::string& search_directory, const std::string&
 
 namespace {
 std::mutex input_files_mutex;  // meshes and textures load in parallel
-std::vector<std::string>& input_file_list() {
-  static std::vector<std::string> list;
-  return list;
+// Each path once: a texture or include read many times (or a fuzzer's input file read millions
+// of times) is one entry.
+std::set<std::string>& input_file_set() {
+  static std::set<std::string> set;
+  return set;
 }
 }  // namespace
 
 void note_input_file(const std::string& path) {
   std::lock_guard<std::mutex> lock(input_files_mutex);
-  input_file_list().push_back(path);
+  input_file_set().insert(path);
 }
 
 std::vector<std::string> input_files() {
   std::lock_guard<std::mutex> lock(input_files_mutex);
-  return input_file_list();
+  return {input_file_set().begin(), input_file_set().end()};
 }
 
 std::string read_file(const std::string& path) {

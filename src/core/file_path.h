@@ -22,7 +22,7 @@ class FileReadError : public std::runtime_error {
 // The whole contents of the file in one read (scene and mesh files run to gigabytes),
 // decompressed when its name ends in ".gz", as pbrt-v4 does for scene and PLY files.
 std::string read_file(const std::string& path);
-// The input files this process has read, in the order read: read_file() records each (scene
+// The input files this process has read, each once, sorted: read_file() records each (scene
 // files, includes, MGF, PLY and spectrum files), the image and NanoVDB readers call
 // note_input_file(). They are what a tile's scene fingerprint covers (`entropic render --tile`).
 void note_input_file(const std::string& path);

@@ -257,9 +257,19 @@ Image read_image(const std::string& path, ImageFileDecoding* decoding) {
   double pixel_bytes = (floating ? 4.0 : 6.0) * spec.nchannels +
                        (converted ? double(spec.pixel_bytes(/*native=*/true)) : 0.0);
   double bytes = pixel_bytes * double(spec.width) * double(spec.height);
+  std::string tiling;
+  if (spec.tile_width > 0 && spec.tile_height > 0) {
+    // OpenImageIO reads a tiled file through a buffer of whole tiles: a header may claim tiles
+    // of any size (a 519-byte OpenEXR file's 4 x 171180036 tiles zero-filled gigabytes).
+    auto whole_tiles = [](int pixels, int tile) { return std::ceil(double(pixels) / tile) * tile; };
+    bytes += double(spec.pixel_bytes(/*native=*/true)) * whole_tiles(spec.width, spec.tile_width) *
+             whole_tiles(spec.height, spec.tile_height);
+    tiling = fmt::format(" in tiles of {}x{}", spec.tile_width, spec.tile_height);
+  }
   if (auto shortfall = memory_shortfall(bytes))
-    throw_io_error("read", path, fmt::format("its {}x{} pixels of {} channels would need {}",
-                                             spec.width, spec.height, spec.nchannels, *shortfall));
+    throw_io_error("read", path,
+                   fmt::format("its {}x{} pixels of {} channels{} would need {}", spec.width,
+                               spec.height, spec.nchannels, tiling, *shortfall));
   std::vector<std::string> names = spec.channelnames;
   names.resize(size_t(spec.nchannels));
   for (int c = 0; c < spec.nchannels; ++c)

@@ -10,6 +10,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <stdexcept>
 
 namespace entropic {
@@ -35,8 +36,12 @@ class ImageFiles : public ::testing::Test {
   // read_image()'s message for a file of these bytes named bad.exr ("no error" if it reads).
   std::string read_error(const std::string& bytes) const {
     std::ofstream(path("bad.exr"), std::ios::binary) << bytes;
+    return read_error_of(path("bad.exr"));
+  }
+  // read_image()'s message for a file ("no error" if it reads).
+  static std::string read_error_of(const std::string& file) {
     try {
-      read_image(path("bad.exr"));
+      read_image(file);
     } catch (const std::runtime_error& e) {
       return e.what();
     }
@@ -367,6 +372,34 @@ std::string png_claiming(uint32_t width, uint32_t height) {
   // libpng reads the header up to the first IDAT; its (empty zlib) data is never reached.
   return std::string("\x89PNG\r\n\x1a\n", 8) + chunk("IHDR", ihdr) +
          chunk("IDAT", std::string("\x78\x9c\x03\x00\x00\x00\x00\x01", 8)) + chunk("IEND", "");
+}
+
+// OpenImageIO reads a tiled file through whole tiles, so tiles far larger than the image count
+// in the memory check (a fuzzing reproducer: 4 x 171180036 tiles on a 5x3 image zero-filled
+// gigabytes for over a second).
+TEST_F(ImageFiles, TilesLargerThanMemoryAreAnError) {
+  OIIO::ImageSpec spec(5, 3, 3, OIIO::TypeDesc::FLOAT);
+  spec.tile_width = spec.tile_height = 4;
+  const std::vector<float> pixels(45, 0.5f);
+  auto out = OIIO::ImageOutput::create(path("tiled.exr"));
+  ASSERT_TRUE(out && out->open(path("tiled.exr"), spec) &&
+              out->write_image(OIIO::TypeDesc::FLOAT, pixels.data()) && out->close());
+  EXPECT_EQ(read_image(path("tiled.exr")).at(4, 2, 1), 0.5f);
+  std::ifstream in(path("tiled.exr"), std::ios::binary);
+  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string tiles = std::string("tiles\0tiledesc\0", 15) + le32(9) + le32(4) + le32(4);
+  const size_t at = bytes.find(tiles);
+  ASSERT_NE(at, std::string::npos);
+  bytes.replace(at + tiles.size() - 4, 4, le32(171180036));
+  std::ofstream(path("huge-tiles.exr"), std::ios::binary) << bytes;
+  // 8 x 171180036 pixels of whole tiles x 12 bytes = 1.64e10 bytes = 15.3 GiB, and the image's
+  // own 180 bytes: more than a 1 GiB limit (and less than some machines have).
+  ASSERT_EQ(setenv("ENTROPIC_MEMORY_LIMIT_MB", "1024", 1), 0);
+  EXPECT_EQ(read_error_of(path("huge-tiles.exr")),
+            "cannot read image '" + path("huge-tiles.exr") +
+                "': its 5x3 pixels of 3 channels in tiles of 4x171180036 would need about 15.3 "
+                "GiB, more than the 1.0 GiB ENTROPIC_MEMORY_LIMIT_MB allows");
+  unsetenv("ENTROPIC_MEMORY_LIMIT_MB");
 }
 
 TEST_F(ImageFiles, AHeaderClaimingMoreThanMemoryIsAnError) {
