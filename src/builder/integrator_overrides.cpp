@@ -12,6 +12,8 @@ namespace {
 
 constexpr const char* kRadiosity = "radiosity";
 
+// The integrator whose parameters the overrides follow. A scene without one renders with
+// volpath when it has media (build.cpp), whose parameters are path's, so path stands for both.
 std::string canonical_integrator(const std::string& name) {
   if (name.empty()) return kDefaultIntegrator;
   const PluginInfo* info = integrator_registry().info(name);

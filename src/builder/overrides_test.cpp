@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include "integrators/integrator.h"
 #include "parser/scene_builder.h"
 #include "samplers/sampler.h"
 
@@ -327,6 +328,17 @@ TEST(IntegratorOverrides, ParamGoesToThePluginThatDeclaresIt) {
   expect_string(d.sampler, "randomization", "none");
   EXPECT_FALSE(d.integrator.params.has("randomization"));
   EXPECT_FALSE(d.sampler.params.has("shading"));
+}
+
+// Without an Integrator, overrides follow path's parameters, although a scene with media
+// renders with volpath: right only while the two declare the same parameters.
+TEST(IntegratorOverrides, PathStandsForTheMediaDefaultVolpath) {
+  auto names = [](const char* integrator) {
+    std::vector<std::string> v;
+    for (const ParamSpec& p : integrator_registry().info(integrator)->params) v.push_back(p.name);
+    return v;
+  };
+  EXPECT_EQ(names("path"), names("volpath"));
 }
 
 TEST(IntegratorOverrides, RadiosityFlagsWithAnotherIntegratorAreErrors) {
