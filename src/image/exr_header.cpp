@@ -136,10 +136,20 @@ void check_exr_header(const std::string& path) {
   // a multi-part file has one header per part, ended by an empty header.
   const bool multipart = version & kMultipartFlag;
   ChunkLayout layout;
+  // The attributes a part's layout follows from, which OpenEXR requires of every header (its C++
+  // library fills in defaults; its core library computes no chunking without a compression, and
+  // OpenImageIO's reader over it then divides by zero).
+  const char* const kRequired[] = {"channels", "compression", "dataWindow"};
+  std::vector<std::string> missing(std::begin(kRequired), std::end(kRequired));
   for (bool first_attribute = true;;) {
     std::string name, type;
     if (!read_name(in, name)) return;
     if (name.empty()) {
+      if (!first_attribute && !missing.empty())
+        throw std::runtime_error(fmt::format(
+            "cannot read image '{}': its OpenEXR header has no '{}' attribute, which OpenEXR "
+            "requires", path, missing.front()));
+      missing.assign(std::begin(kRequired), std::end(kRequired));
       if (!multipart && layout.height > 0) {
         // The chunk offset table (8 bytes a chunk) follows the header: the chunks the windows
         // and tiles imply must fit in the file (OpenEXR allocates the table from them).
@@ -156,6 +166,7 @@ void check_exr_header(const std::string& path) {
       continue;
     }
     first_attribute = false;
+    missing.erase(std::remove(missing.begin(), missing.end(), name), missing.end());
     uint32_t size = 0;
     if (!read_name(in, type) || !read_u32(in, size)) return;
     auto fail = [&](const std::string& why) {

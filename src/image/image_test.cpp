@@ -308,12 +308,21 @@ TEST_F(ImageFiles, ExrStandardAttributesOfTheWrongTypeOrEmptyAreErrors) {
   EXPECT_EQ(read_error(header_with(tiles + le32(4) + le32(4) + '\0')),
             prefix + "'tiles' describes tiles, but the file's version field says it has scanlines");
   // A million scanlines without compression are a million chunks: 8 MB of offsets in 64 bytes.
-  std::string tall = std::string("dataWindow\0box2i\0", 17) + le32(16) + le32(0) + le32(0) +
-                     le32(0) + le32(999999);
+  const std::string channels = std::string("channels\0chlist\0", 16) + le32(19) + "R" + '\0' +
+                               le32(1) + std::string(4, '\0') + le32(1) + le32(1) + '\0';
+  const std::string uncompressed = std::string("compression\0compression\0", 24) + le32(1) + '\0';
+  std::string tall = channels + uncompressed + std::string("dataWindow\0box2i\0", 17) +
+                     le32(16) + le32(0) + le32(0) + le32(0) + le32(999999);
   EXPECT_EQ(read_error(header_with(tall)),
             "cannot read image '" + path("bad.exr") +
                 "': its OpenEXR header implies 1000000 chunks, whose offsets alone need 8000000 "
                 "bytes, but only 63 follow the header");
+  // A header without a compression (a fuzzing reproducer: OpenEXR's core library then chunks
+  // by no scanlines, and OpenImageIO's reader over it divided by zero, SIGFPE).
+  EXPECT_EQ(read_error(header_with(channels + std::string("dataWindow\0box2i\0", 17) + le32(16) +
+                                   std::string(16, '\0'))),
+            "cannot read image '" + path("bad.exr") +
+                "': its OpenEXR header has no 'compression' attribute, which OpenEXR requires");
 }
 
 // Channel lists are checked entry by entry (a mutated list made OpenEXR's core library
