@@ -17,7 +17,6 @@ class BoxFilter final : public Filter {
   FilterSample sample(Point2 u) const override {
     return {{lerp(u.x, -radius_.x, radius_.x), lerp(u.y, -radius_.y, radius_.y)}, 1};
   }
-  bool unit_weights() const override { return true; }
 
  private:
   Vec2 radius_;

@@ -25,9 +25,6 @@ class Filter {
   virtual float evaluate(Point2 p) const = 0;
   virtual float integral() const = 0;  // of evaluate() over its support
   virtual FilterSample sample(Point2 u) const = 0;
-  // Whether every sample() weight is exactly 1 (box, triangle): whoever would trace a weight
-  // again from its sample may take 1 instead.
-  virtual bool unit_weights() const { return false; }
 };
 
 struct FilterContext {};

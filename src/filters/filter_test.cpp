@@ -172,21 +172,6 @@ TEST(FilterSampling, TabulatedWeightIsFilterOverTableValue) {
   }
 }
 
-// unit_weights() holds exactly where the adaptive tree relies on it (it skips tracing the
-// weights again): box and triangle give weight 1 everywhere, the tabulated filters not.
-TEST(FilterSampling, UnitWeightsOnlyWhereEveryWeightIsOne) {
-  for (const char* name : {"box", "triangle", "gaussian", "mitchell", "sinc"}) {
-    auto f = make(name);
-    PCG32 rng(5, 11);
-    bool all_one = true;
-    for (int i = 0; i < 10000; ++i) {
-      float ux = rng.uniform(), uy = rng.uniform();
-      all_one = all_one && f->sample({ux, uy}).weight == 1.0f;
-    }
-    EXPECT_EQ(f->unit_weights(), all_one) << name;
-  }
-}
-
 // E[weight g(p)] = integral of f g / (integral of |f| as sampled): exactly sampled filters
 // weigh 1 and divide by the true integral; tabulated ones divide by the table's integral.
 // Checked with jittered stratified u (one sample per cell of a 512 x 512 grid): unbiased,

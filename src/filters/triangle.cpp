@@ -23,7 +23,6 @@ class TriangleFilter final : public Filter {
   FilterSample sample(Point2 u) const override {
     return {{sample_tent(u.x, radius_.x), sample_tent(u.y, radius_.y)}, 1};
   }
-  bool unit_weights() const override { return true; }
 
  private:
   Vec2 radius_;

@@ -64,12 +64,6 @@ struct TreeLeaf {
   float value;
 };
 
-// Samples [first, the next run's first) were traced for the quadrants of a node at `level`:
-// with a sample's cell this gives its quadrant, where its film-filter weight is traced again.
-struct TracedRun {
-  int first, level;
-};
-
 // The first-hit values of a sample, kept only for a criterion that reads them (ec and pv
 // with delta < 1).
 struct TreeHit {
@@ -79,7 +73,6 @@ struct TreeHit {
 struct PixelTree {
   std::vector<TreeSample> samples;  // by sample index
   std::vector<TreeHit> hits;        // by sample index, or empty
-  std::vector<TracedRun> runs;
   std::vector<TreeLeaf> leaves;
   NodeSummary all{kNoQuantities};  // with maps: every sample, at full precision
 };
@@ -140,7 +133,6 @@ struct Worker {
   double pixel_seconds = 0;
   unsigned evaluations = 0;
   std::vector<int> inside[4];  // tree: the samples of a leaf being split in its quadrants
-  std::vector<float> weights;  // tree: the film-filter weights of the pixel being finished
   LeafGroups groups;           // tree: the samples of the pixel being finished, by leaf
   GridMax rank;              // batch: the ranking values of the tile being refined
   std::vector<SplitCandidate> splits;  // tree: the leaves of the tile being refined
@@ -567,13 +559,12 @@ void AdaptiveRenderer::fill_node(Worker& w, Point2i pixel, PixelTree& tree, Tree
       const CriterionSample cs =
           shade(w, Point2(pixel.x + 0.5f + fs.p.x, pixel.y + 0.5f + fs.p.y));
       tree.samples.push_back(TreeSample::of(cs.color, std::min(int(p.x), qx + half - 1),
-                                            std::min(int(p.y), qy + half - 1)));
+                                            std::min(int(p.y), qy + half - 1), fs.weight));
       if (keep_hits) tree.hits.push_back({cs.geometry, cs.depth});
       if (maps_) tree.all.add(cs);
     }
   }
   const int traced = int(tree.samples.size()) - first;
-  if (traced > 0) tree.runs.push_back({first, leaf.level});
   // In index order, as a scan of the pixel's samples would add them: the parent's, then the
   // new ones.
   NodeSummary summary(s_.criterion->quantities());
@@ -586,7 +577,6 @@ void AdaptiveRenderer::fill_node(Worker& w, Point2i pixel, PixelTree& tree, Tree
 void AdaptiveRenderer::plant_tree(Worker& w, Point2i pixel, PixelTree& tree) {
   tree.samples.clear();
   tree.hits.clear();
-  tree.runs.clear();
   tree.leaves.clear();
   tree.all = NodeSummary(maps_ ? quantities_ : kNoQuantities);
   TreeLeaf root{0, 0, 1, 0};
@@ -632,30 +622,15 @@ void AdaptiveRenderer::grow_tree(Worker& w, Point2i pixel, PixelTree& tree) {
 void AdaptiveRenderer::finish_tree(Worker& w, int i, const PixelTree& tree) {
   const Point2i pixel = pixel_of(i);
   const int n = int(tree.samples.size());
-  // The film-filter weights, traced again: the sampler gives sample k the same offset u in
-  // its quadrant as when it was traced (fill_node), the run its quadrant's size. A filter
-  // whose weights are all 1 needs none of this (a third of the tree's own time with box).
-  std::vector<float>& weights = w.weights;
-  weights.resize(size_t(n));
-  Sampler& sampler = *w.sampler;
-  const float grid = float(1 << s_.max_depth);
-  const bool unit = film_.filter().unit_weights();
-  if (unit) std::fill(weights.begin(), weights.end(), 1.0f);
-  size_t run = 0;
-  for (int k = 0; k < n && !unit; ++k) {
-    while (run + 1 < tree.runs.size() && tree.runs[run + 1].first <= k) ++run;
-    const int half = node_size(tree.runs[run].level) / 2;
-    const TreeSample& t = tree.samples[size_t(k)];
-    const int qx = t.cell_x - t.cell_x % half, qy = t.cell_y - t.cell_y % half;
-    sampler.start_pixel_sample(pixel, k);
-    Point2 u = sampler.get_pixel_2d();
-    Point2 p(qx + u.x * half, qy + u.y * half);
-    weights[size_t(k)] = film_.filter().sample(Point2(p.x / grid, p.y / grid)).weight;
-  }
   // Eq. 4.24 over the filter's sample domain: a leaf is the mean of its (equal-measure strata)
   // samples; a node the mean of its children, so the pixel is the measure-weighted sum of its
-  // leaves, of the filter-weighted colours over that of the weights (the film's own ratio;
-  // with the box filter every weight is 1 and this is the thesis' pixel mean).
+  // leaves, of the weighted colours over that of the weights (the film's own ratio; with the
+  // box filter every weight is 1 and this is the thesis' pixel mean). A sample weighs the sign
+  // of its film-filter weight only: its film position was drawn from the filter's tabulated
+  // |f| (filters/filter_sampler.h), so the pixel is filtered by that table with f's signs, a
+  // step function of 32 steps per unit of radius whose mass on either side of an edge is the
+  // Gaussian's within 1e-4, instead of tracing every weight again at the end (4% of the
+  // render) or keeping it (4 bytes a sample more).
   w.groups.group(tree);
   RGB sum(0);
   double weight_sum = 0;
@@ -664,8 +639,9 @@ void AdaptiveRenderer::finish_tree(Worker& w, int i, const PixelTree& tree) {
     for (const int* k = w.groups.begin(l); k != w.groups.end(l); ++k) {
       const RGB c = tree.samples[size_t(*k)].color();
       const RGB film = is_valid_radiance(c) ? c : RGB(0);
-      sum += film_.clamp_sample(film) * (weights[size_t(*k)] * measure);
-      weight_sum += double(weights[size_t(*k)]) * measure;
+      const float weight = tree.samples[size_t(*k)].weight();
+      sum += film_.clamp_sample(film) * (weight * measure);
+      weight_sum += double(weight) * measure;
     }
   }
   const RGB value = weight_sum != 0 ? sum / float(weight_sum) : RGB(0);

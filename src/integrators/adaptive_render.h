@@ -48,9 +48,9 @@
 //
 // Memory: batch and supersample keep one NodeSummary per pixel. The tree with a threshold
 // keeps only the pixels being refined; with targetspp it keeps every sample of the image until
-// the budget is spent (about 31 bytes per sample: 20 for the sample, 4 for its filter weight,
-// 2 for its cell, about 5 in the nodes' index lists), since any leaf may still be split in a
-// later phase.
+// the budget is spent, since any leaf may still be split in a later phase: an 8-byte record per
+// sample (tree_sample.h) and 16 bytes per leaf (about 2 bytes per sample at 60 spp), and 8
+// bytes per sample more for a criterion that reads first-hit values.
 #pragma once
 
 #include "integrators/ray_integrator.h"

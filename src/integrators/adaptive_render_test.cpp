@@ -344,6 +344,23 @@ TEST(AdaptiveRender, TreeReconstructsThroughTheFilmFilterAtAnEdge) {
   EXPECT_NEAR(sum / kRes, 0.594, 0.025);
 }
 
+// The tree keeps the signs of the filter's weights: through Mitchell's filter (B = C = 1/3,
+// radius 2) the column left of the edge rings below the dark side's 0.1, which no positively
+// weighted mean of the two sides can. Its centre is 0.9 left of the edge, so its red is 0.1 +
+// 0.9 (integral of m over [0.9, 2]) / (integral of m) = 0.0952, m the Mitchell cubic, where
+// |m| would give 0.1249. (Right of the edge the dark side holds 1.7% of the footprint's |m|,
+// which most rows' first 8 samples miss: the tree's own bias, not the filter's.)
+TEST(AdaptiveRender, TreeKeepsTheSignsOfTheFilterWeights) {
+  Scene tree = make_scene(
+      "adaptive", {string_param("scheme", "tree"), float_param("threshold", 1e-4f)}, kRes,
+      "mitchell");
+  render(tree);
+  double left = 0;
+  for (int y = 0; y < kRes; ++y) left += tree.film->pixel_rgb({kEdgeColumn - 1, y}).r / kRes;
+  EXPECT_LT(left, 0.1);
+  EXPECT_NEAR(left, 0.0952, 0.005);
+}
+
 TEST(AdaptiveRender, SupersampleCapsAtMaxSppAndKeepsTheExactTotal) {
   // 12.5 spp: 3200 samples, 1152 beyond the first 8 of every pixel. The 16 edge pixels would
   // take 72 each, so they are capped at maxspp 64 (56 extra each, 896); the other 256 go to the
