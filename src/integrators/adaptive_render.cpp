@@ -61,7 +61,7 @@ struct PixelState {
 struct TreeLeaf {
   int x, y;   // cells
   int level;  // 1 = the pixel
-  float value;
+  float value;  // the criterion's, above the deepest level
 };
 
 // The first-hit values of a sample, kept only for a criterion that reads them (ec and pv
@@ -565,19 +565,22 @@ void AdaptiveRenderer::fill_node(Worker& w, Point2i pixel, PixelTree& tree, Tree
     }
   }
   const int traced = int(tree.samples.size()) - first;
+  progress_.update(traced);
+  // A leaf at the deepest level is never split, so its value is never read.
+  if (leaf.level >= s_.max_depth) return;
   // In index order, as a scan of the pixel's samples would add them: the parent's, then the
   // new ones.
   NodeSummary summary(s_.criterion->quantities());
   for (int k : inside) summary.add(tree_sample(tree, size_t(k)));
   for (size_t k = size_t(first); k < tree.samples.size(); ++k) summary.add(tree_sample(tree, k));
   leaf.value = evaluate(w, summary, leaf.level);
-  progress_.update(traced);
 }
 
 void AdaptiveRenderer::plant_tree(Worker& w, Point2i pixel, PixelTree& tree) {
   tree.samples.clear();
   tree.hits.clear();
   tree.leaves.clear();
+  tree.samples.reserve(size_t(s_.node_samples));  // the root's, at once
   tree.all = NodeSummary(maps_ ? quantities_ : kNoQuantities);
   TreeLeaf root{0, 0, 1, 0};
   w.inside[0].clear();
