@@ -74,7 +74,8 @@ struct PixelTree {
   std::vector<TreeSample> samples;  // by sample index
   std::vector<TreeHit> hits;        // by sample index, or empty
   std::vector<TreeLeaf> leaves;
-  NodeSummary all{kNoQuantities};  // with maps: every sample, at full precision
+  // With maps only: every sample, at full precision (328 bytes, 5.5 a sample at 60 spp).
+  std::unique_ptr<NodeSummary> all;
 };
 
 // The Morton (z-order) code of a cell of the pixel's grid: x's and y's 8 bits interleaved.
@@ -561,7 +562,7 @@ void AdaptiveRenderer::fill_node(Worker& w, Point2i pixel, PixelTree& tree, Tree
       tree.samples.push_back(TreeSample::of(cs.color, std::min(int(p.x), qx + half - 1),
                                             std::min(int(p.y), qy + half - 1), fs.weight));
       if (keep_hits) tree.hits.push_back({cs.geometry, cs.depth});
-      if (maps_) tree.all.add(cs);
+      if (tree.all) tree.all->add(cs);
     }
   }
   const int traced = int(tree.samples.size()) - first;
@@ -581,7 +582,7 @@ void AdaptiveRenderer::plant_tree(Worker& w, Point2i pixel, PixelTree& tree) {
   tree.hits.clear();
   tree.leaves.clear();
   tree.samples.reserve(size_t(s_.node_samples));  // the root's, at once
-  tree.all = NodeSummary(maps_ ? quantities_ : kNoQuantities);
+  if (maps_) tree.all = std::make_unique<NodeSummary>(quantities_);
   TreeLeaf root{0, 0, 1, 0};
   w.inside[0].clear();
   fill_node(w, pixel, tree, root, w.inside[0]);
@@ -650,7 +651,7 @@ void AdaptiveRenderer::finish_tree(Worker& w, int i, const PixelTree& tree) {
   const RGB value = weight_sum != 0 ? sum / float(weight_sum) : RGB(0);
   film_.set_pixel(pixel, value, n);
   spp_[size_t(i)] = n;
-  if (maps_) write_maps(pixel, tree.all, n, evaluate(w, tree.all, 1));
+  if (tree.all) write_maps(pixel, *tree.all, n, evaluate(w, *tree.all, 1));
 }
 
 void AdaptiveRenderer::run_tree() {

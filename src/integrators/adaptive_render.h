@@ -49,8 +49,9 @@
 // Memory: batch and supersample keep one NodeSummary per pixel. The tree with a threshold
 // keeps only the pixels being refined; with targetspp it keeps every sample of the image until
 // the budget is spent, since any leaf may still be split in a later phase: an 8-byte record per
-// sample (tree_sample.h) and 16 bytes per leaf (about 2 bytes per sample at 60 spp), and 8
-// bytes per sample more for a criterion that reads first-hit values.
+// sample (tree_sample.h), 16 bytes per leaf and 80 per pixel (about 2 and 1.3 bytes per sample
+// at 60 spp), 8 bytes per sample more for a criterion that reads first-hit values, and a
+// NodeSummary per pixel for the maps when the film writes them.
 #pragma once
 
 #include "integrators/ray_integrator.h"
