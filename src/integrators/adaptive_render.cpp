@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <span>
 
 #include "core/progress.h"
 #include "criteria/contrast.h"
@@ -233,8 +234,10 @@ class AdaptiveRenderer {
   void run_supersample();
   void run_tree();         // threshold: each pixel's tree on its own
   void run_tree_budget();  // targetspp: the image's leaves by tiles, in phases
-  // Splits `share` leaves of the tile's trees, the next always the highest-valued one.
-  void split_tile(Worker& w, const Tile& t, int share, std::vector<PixelTree>& trees);
+  // Splits as many leaves of a tile's trees as `seeds` holds, the next always the
+  // highest-valued one; `seeds` are the tile's highest-valued leaves, as many.
+  void split_tile(Worker& w, std::span<const SplitCandidate> seeds,
+                  std::vector<PixelTree>& trees);
   int node_size(int level) const { return (1 << s_.max_depth) >> (level - 1); }  // cells
   // Fills a new node with N_s^r samples (`inside`, those of its parent inside it by index,
   // count) and evaluates it.
@@ -663,29 +666,24 @@ void AdaptiveRenderer::run_tree() {
   });
 }
 
-void AdaptiveRenderer::split_tile(Worker& w, const Tile& t, int share,
+void AdaptiveRenderer::split_tile(Worker& w, std::span<const SplitCandidate> seeds,
                                   std::vector<PixelTree>& trees) {
-  // A heap of the tile's leaves above the deepest level, the highest on top.
+  // A heap of the candidates, the highest on top. The tile's other leaves need not be in it:
+  // each split takes the highest, so a leaf below the tile's first seeds.size() never comes up
+  // in seeds.size() splits, whatever the children.
   std::vector<SplitCandidate>& heap = w.splits;
-  heap.clear();
+  heap.assign(seeds.begin(), seeds.end());
   auto lower = [](const SplitCandidate& a, const SplitCandidate& b) { return higher(b, a); };
-  auto add = [&](int i, size_t l) {
-    const TreeLeaf& leaf = trees[size_t(i)].leaves[l];
-    if (leaf.level >= s_.max_depth) return false;
-    heap.push_back({leaf.value, i, int(l)});
-    return true;
-  };
   auto push = [&](int i, size_t l) {
-    if (add(i, l)) std::push_heap(heap.begin(), heap.end(), lower);
+    const TreeLeaf& leaf = trees[size_t(i)].leaves[l];
+    if (leaf.level >= s_.max_depth) return;
+    heap.push_back({leaf.value, i, int(l)});
+    std::push_heap(heap.begin(), heap.end(), lower);
   };
-  // Built at once (linear, against a push per leaf): the order is total, so the leaves come
-  // off in the same order whatever the heap's layout.
-  for (int y = t.y0; y < t.y1; ++y)
-    for (int x = t.x0; x < t.x1; ++x)
-      for (size_t l = 0; l < trees[size_t(y * width_ + x)].leaves.size(); ++l)
-        add(y * width_ + x, l);
+  // Built at once: the order is total, so the leaves come off in the same order whatever the
+  // heap's layout.
   std::make_heap(heap.begin(), heap.end(), lower);
-  for (; share > 0 && !heap.empty(); --share) {
+  for (size_t share = seeds.size(); share > 0; --share) {
     std::pop_heap(heap.begin(), heap.end(), lower);
     const SplitCandidate split = heap.back();
     heap.pop_back();
@@ -709,8 +707,8 @@ void AdaptiveRenderer::run_tree_budget() {
   const long long splits = std::max(
       0LL, std::llround(double(budget() - (long long)pixel_count_ * s_.node_samples) /
                         double(split_cost)));
-  const std::vector<Tile> all_tiles = tiles();
-  std::vector<SplitCandidate> candidates;
+  const size_t tiles_count = tiles().size();
+  std::vector<SplitCandidate> candidates, by_tile;
   long long done = 0;
   for (int phase = 1; phase <= kPhases; ++phase) {
     // The phase's splits go to the highest-valued leaves of the image at its start (the
@@ -725,11 +723,18 @@ void AdaptiveRenderer::run_tree_budget() {
     const size_t k = size_t(std::min<long long>(splits * phase / kPhases - done,
                                                 (long long)candidates.size()));
     std::nth_element(candidates.begin(), candidates.begin() + long(k), candidates.end(), higher);
-    std::vector<int> shares(all_tiles.size(), 0);
+    // The phase's candidates by tile (a counting sort): a tile's are its highest leaves.
+    std::vector<int> shares(tiles_count, 0);
     for (size_t c = 0; c < k; ++c) ++shares[size_t(tile_of(candidates[c].pixel))];
+    std::vector<size_t> first(tiles_count + 1, 0);
+    for (size_t t = 0; t < tiles_count; ++t) first[t + 1] = first[t] + size_t(shares[t]);
+    by_tile.resize(k);
+    std::vector<size_t> next(first.begin(), first.end() - 1);
+    for (size_t c = 0; c < k; ++c)
+      by_tile[next[size_t(tile_of(candidates[c].pixel))]++] = candidates[c];
     done += (long long)k;
     parallel_tiles(shares, [&](Worker& w, int t, int share) {
-      split_tile(w, all_tiles[size_t(t)], share, trees);
+      split_tile(w, std::span(by_tile).subspan(first[size_t(t)], size_t(share)), trees);
     });
   }
   parallel(all, [&](Worker& w, int i) {
