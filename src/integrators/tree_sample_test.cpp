@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <bit>
 #include <cmath>
 #include <limits>
 
@@ -23,6 +24,29 @@ TEST(TreeSample, KeepsEachComponentToElevenSignificantBits) {
     EXPECT_NEAR(s.color()[k], c[k], c[k] * std::ldexp(1.0f, -11)) << k;
   // Exact where the value has at most 11 significant bits.
   EXPECT_EQ(TreeSample::of(RGB(0.5f, 1.0f, 1536.0f), 0, 0, 1).color(), RGB(0.5f, 1.0f, 1536.0f));
+}
+
+// The record's own conversion rounds as Imath's does (to nearest, ties to even): on every
+// 997th float of [0, 65504], and on every half, every tie between two consecutive halves and
+// the floats either side of each (the subnormals and the exponent steps among them).
+TEST(TreeSample, ConvertsEachComponentAsImathDoes) {
+  auto check = [](float v) {
+    const Imath::half kept = TreeSample::of(RGB(v, 0, 0), 0, 0, 1).r;
+    ASSERT_EQ(kept.bits(), Imath::half(v).bits()) << v;
+  };
+  const uint32_t largest = std::bit_cast<uint32_t>(65504.0f);
+  for (uint32_t f = 0; f <= largest; f += 997) check(std::bit_cast<float>(f));
+  for (int h = 0; h <= 0x7bff; ++h) {
+    Imath::half a, b;
+    a.setBits(uint16_t(h));
+    b.setBits(uint16_t(std::min(h + 1, 0x7bff)));
+    const float mid = (float(a) + float(b)) / 2;  // a tie, exact in float
+    for (float v : {float(a), mid})
+      for (float d : {-1.0f, 0.0f, 1.0f}) {
+        const float w = d < 0 ? std::nextafter(v, 0.0f) : d > 0 ? std::nextafter(v, 65504.0f) : v;
+        check(w);
+      }
+  }
 }
 
 TEST(TreeSample, ClampsLargeFiniteValuesAndKeepsInvalidOnesInvalid) {
