@@ -90,34 +90,39 @@ int morton(int x, int y) {
 }
 
 // A pixel tree's samples grouped by leaf, each leaf's in index order (finish_tree sums them
-// so). A quadtree's leaves, ordered by the Morton codes of their first cells, cover
-// consecutive runs of the cells' codes, so a sample's leaf is the last one whose code is not
-// above its own: a search among the leaves instead of a scan of the samples per leaf.
+// so). A quadtree's leaves cover aligned runs of the cells' Morton codes, so a table of the
+// pixel's squares at its deepest leaf's level, each holding the leaf it lies in, gives a
+// sample's leaf by one lookup of its code's top bits: 4^(level - 1) entries, at most 64 with
+// maxdepth 4, where a search among the leaves cost a sort and a binary search per sample.
 class LeafGroups {
  public:
-  void group(const PixelTree& tree);
+  void group(const PixelTree& tree, int max_depth);
   // The samples of leaf l, by index.
   const int* begin(int l) const { return order_.data() + first_[size_t(l)]; }
   const int* end(int l) const { return order_.data() + first_[size_t(l) + 1]; }
 
  private:
-  std::vector<std::pair<int, int>> codes_;  // (Morton code, leaf)
+  std::vector<uint16_t> table_;  // the leaf of each square (maxdepth 8: at most 4^7 leaves)
   std::vector<int> leaf_, order_, first_, next_;  // by sample, grouped, by leaf
 };
 
-void LeafGroups::group(const PixelTree& tree) {
+void LeafGroups::group(const PixelTree& tree, int max_depth) {
   const int leaves = int(tree.leaves.size()), n = int(tree.samples.size());
-  codes_.clear();
-  for (int l = 0; l < leaves; ++l)
-    codes_.push_back({morton(tree.leaves[size_t(l)].x, tree.leaves[size_t(l)].y), l});
-  std::sort(codes_.begin(), codes_.end());
+  int deepest = 1;
+  for (const TreeLeaf& leaf : tree.leaves) deepest = std::max(deepest, leaf.level);
+  // A cell's code without the bits below a square of the deepest level.
+  const int drop = 2 * (max_depth - deepest + 1);
+  table_.resize(size_t(1) << (2 * (deepest - 1)));
+  for (int l = 0; l < leaves; ++l) {
+    const TreeLeaf& leaf = tree.leaves[size_t(l)];
+    std::fill_n(table_.begin() + (morton(leaf.x, leaf.y) >> drop),
+                size_t(1) << (2 * (deepest - leaf.level)), uint16_t(l));
+  }
   leaf_.resize(size_t(n));
   first_.assign(size_t(leaves) + 1, 0);
   for (int k = 0; k < n; ++k) {
     const TreeSample& t = tree.samples[size_t(k)];
-    const auto after = std::upper_bound(codes_.begin(), codes_.end(),
-                                        std::make_pair(morton(t.cell_x, t.cell_y), leaves));
-    leaf_[size_t(k)] = std::prev(after)->second;
+    leaf_[size_t(k)] = table_[size_t(morton(t.cell_x, t.cell_y) >> drop)];
     ++first_[size_t(leaf_[size_t(k)]) + 1];
   }
   for (int l = 0; l < leaves; ++l) first_[size_t(l) + 1] += first_[size_t(l)];
@@ -638,7 +643,7 @@ void AdaptiveRenderer::finish_tree(Worker& w, int i, const PixelTree& tree) {
   // step function of 32 steps per unit of radius whose mass on either side of an edge is the
   // Gaussian's within 1e-4, instead of tracing every weight again at the end (4% of the
   // render) or keeping it (4 bytes a sample more).
-  w.groups.group(tree);
+  w.groups.group(tree, s_.max_depth);
   RGB sum(0);
   double weight_sum = 0;
   for (int l = 0; l < int(tree.leaves.size()); ++l) {
