@@ -38,11 +38,16 @@ float representable(float v) {
 }  // namespace
 
 TreeSample TreeSample::of(RGB color, int cell_x, int cell_y, float weight) {
-  const Imath::half nan = std::numeric_limits<Imath::half>::quiet_NaN();
-  const bool valid = is_valid_radiance(color);
-  TreeSample s{valid ? to_half(representable(color.r)) : nan,
-               valid ? to_half(representable(color.g)) : nan,
-               valid ? to_half(representable(color.b)) : nan, uint8_t(cell_x), uint8_t(cell_y)};
+  TreeSample s;
+  if (is_valid_radiance(color)) {
+    s.r = to_half(representable(color.r));
+    s.g = to_half(representable(color.g));
+    s.b = to_half(representable(color.b));
+  } else {
+    s.r = s.g = s.b = std::numeric_limits<Imath::half>::quiet_NaN();
+  }
+  s.cell_x = uint8_t(cell_x);
+  s.cell_y = uint8_t(cell_y);
   if (weight < 0) s.r.setBits(s.r.bits() | 0x8000);
   return s;
 }
