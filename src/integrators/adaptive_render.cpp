@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <span>
 
 #include "core/progress.h"
 #include "criteria/contrast.h"
@@ -61,13 +62,7 @@ struct PixelState {
 struct TreeLeaf {
   int x, y;   // cells
   int level;  // 1 = the pixel
-  float value;
-};
-
-// Samples [first, the next run's first) were traced for the quadrants of a node at `level`:
-// with a sample's cell this gives its quadrant, where its film-filter weight is traced again.
-struct TracedRun {
-  int first, level;
+  float value;  // the criterion's, above the deepest level
 };
 
 // The first-hit values of a sample, kept only for a criterion that reads them (ec and pv
@@ -79,9 +74,9 @@ struct TreeHit {
 struct PixelTree {
   std::vector<TreeSample> samples;  // by sample index
   std::vector<TreeHit> hits;        // by sample index, or empty
-  std::vector<TracedRun> runs;
   std::vector<TreeLeaf> leaves;
-  NodeSummary all{kNoQuantities};  // with maps: every sample, at full precision
+  // With maps only: every sample, at full precision (328 bytes, 5.5 a sample at 60 spp).
+  std::unique_ptr<NodeSummary> all;
 };
 
 // The Morton (z-order) code of a cell of the pixel's grid: x's and y's 8 bits interleaved.
@@ -95,34 +90,39 @@ int morton(int x, int y) {
 }
 
 // A pixel tree's samples grouped by leaf, each leaf's in index order (finish_tree sums them
-// so). A quadtree's leaves, ordered by the Morton codes of their first cells, cover
-// consecutive runs of the cells' codes, so a sample's leaf is the last one whose code is not
-// above its own: a search among the leaves instead of a scan of the samples per leaf.
+// so). A quadtree's leaves cover aligned runs of the cells' Morton codes, so a table of the
+// pixel's squares at its deepest leaf's level, each holding the leaf it lies in, gives a
+// sample's leaf by one lookup of its code's top bits: 4^(level - 1) entries, at most 64 with
+// maxdepth 4, where a search among the leaves cost a sort and a binary search per sample.
 class LeafGroups {
  public:
-  void group(const PixelTree& tree);
+  void group(const PixelTree& tree, int max_depth);
   // The samples of leaf l, by index.
   const int* begin(int l) const { return order_.data() + first_[size_t(l)]; }
   const int* end(int l) const { return order_.data() + first_[size_t(l) + 1]; }
 
  private:
-  std::vector<std::pair<int, int>> codes_;  // (Morton code, leaf)
+  std::vector<uint16_t> table_;  // the leaf of each square (maxdepth 8: at most 4^7 leaves)
   std::vector<int> leaf_, order_, first_, next_;  // by sample, grouped, by leaf
 };
 
-void LeafGroups::group(const PixelTree& tree) {
+void LeafGroups::group(const PixelTree& tree, int max_depth) {
   const int leaves = int(tree.leaves.size()), n = int(tree.samples.size());
-  codes_.clear();
-  for (int l = 0; l < leaves; ++l)
-    codes_.push_back({morton(tree.leaves[size_t(l)].x, tree.leaves[size_t(l)].y), l});
-  std::sort(codes_.begin(), codes_.end());
+  int deepest = 1;
+  for (const TreeLeaf& leaf : tree.leaves) deepest = std::max(deepest, leaf.level);
+  // A cell's code without the bits below a square of the deepest level.
+  const int drop = 2 * (max_depth - deepest + 1);
+  table_.resize(size_t(1) << (2 * (deepest - 1)));
+  for (int l = 0; l < leaves; ++l) {
+    const TreeLeaf& leaf = tree.leaves[size_t(l)];
+    std::fill_n(table_.begin() + (morton(leaf.x, leaf.y) >> drop),
+                size_t(1) << (2 * (deepest - leaf.level)), uint16_t(l));
+  }
   leaf_.resize(size_t(n));
   first_.assign(size_t(leaves) + 1, 0);
   for (int k = 0; k < n; ++k) {
     const TreeSample& t = tree.samples[size_t(k)];
-    const auto after = std::upper_bound(codes_.begin(), codes_.end(),
-                                        std::make_pair(morton(t.cell_x, t.cell_y), leaves));
-    leaf_[size_t(k)] = std::prev(after)->second;
+    leaf_[size_t(k)] = table_[size_t(morton(t.cell_x, t.cell_y) >> drop)];
     ++first_[size_t(leaf_[size_t(k)]) + 1];
   }
   for (int l = 0; l < leaves; ++l) first_[size_t(l) + 1] += first_[size_t(l)];
@@ -140,7 +140,6 @@ struct Worker {
   double pixel_seconds = 0;
   unsigned evaluations = 0;
   std::vector<int> inside[4];  // tree: the samples of a leaf being split in its quadrants
-  std::vector<float> weights;  // tree: the film-filter weights of the pixel being finished
   LeafGroups groups;           // tree: the samples of the pixel being finished, by leaf
   GridMax rank;              // batch: the ranking values of the tile being refined
   std::vector<SplitCandidate> splits;  // tree: the leaves of the tile being refined
@@ -240,8 +239,10 @@ class AdaptiveRenderer {
   void run_supersample();
   void run_tree();         // threshold: each pixel's tree on its own
   void run_tree_budget();  // targetspp: the image's leaves by tiles, in phases
-  // Splits `share` leaves of the tile's trees, the next always the highest-valued one.
-  void split_tile(Worker& w, const Tile& t, int share, std::vector<PixelTree>& trees);
+  // Splits as many leaves of a tile's trees as `seeds` holds, the next always the
+  // highest-valued one; `seeds` are the tile's highest-valued leaves, as many.
+  void split_tile(Worker& w, std::span<const SplitCandidate> seeds,
+                  std::vector<PixelTree>& trees);
   int node_size(int level) const { return (1 << s_.max_depth) >> (level - 1); }  // cells
   // Fills a new node with N_s^r samples (`inside`, those of its parent inside it by index,
   // count) and evaluates it.
@@ -567,28 +568,29 @@ void AdaptiveRenderer::fill_node(Worker& w, Point2i pixel, PixelTree& tree, Tree
       const CriterionSample cs =
           shade(w, Point2(pixel.x + 0.5f + fs.p.x, pixel.y + 0.5f + fs.p.y));
       tree.samples.push_back(TreeSample::of(cs.color, std::min(int(p.x), qx + half - 1),
-                                            std::min(int(p.y), qy + half - 1)));
+                                            std::min(int(p.y), qy + half - 1), fs.weight));
       if (keep_hits) tree.hits.push_back({cs.geometry, cs.depth});
-      if (maps_) tree.all.add(cs);
+      if (tree.all) tree.all->add(cs);
     }
   }
   const int traced = int(tree.samples.size()) - first;
-  if (traced > 0) tree.runs.push_back({first, leaf.level});
+  progress_.update(traced);
+  // A leaf at the deepest level is never split, so its value is never read.
+  if (leaf.level >= s_.max_depth) return;
   // In index order, as a scan of the pixel's samples would add them: the parent's, then the
   // new ones.
   NodeSummary summary(s_.criterion->quantities());
   for (int k : inside) summary.add(tree_sample(tree, size_t(k)));
   for (size_t k = size_t(first); k < tree.samples.size(); ++k) summary.add(tree_sample(tree, k));
   leaf.value = evaluate(w, summary, leaf.level);
-  progress_.update(traced);
 }
 
 void AdaptiveRenderer::plant_tree(Worker& w, Point2i pixel, PixelTree& tree) {
   tree.samples.clear();
   tree.hits.clear();
-  tree.runs.clear();
   tree.leaves.clear();
-  tree.all = NodeSummary(maps_ ? quantities_ : kNoQuantities);
+  tree.samples.reserve(size_t(s_.node_samples));  // the root's, at once
+  if (maps_) tree.all = std::make_unique<NodeSummary>(quantities_);
   TreeLeaf root{0, 0, 1, 0};
   w.inside[0].clear();
   fill_node(w, pixel, tree, root, w.inside[0]);
@@ -632,31 +634,16 @@ void AdaptiveRenderer::grow_tree(Worker& w, Point2i pixel, PixelTree& tree) {
 void AdaptiveRenderer::finish_tree(Worker& w, int i, const PixelTree& tree) {
   const Point2i pixel = pixel_of(i);
   const int n = int(tree.samples.size());
-  // The film-filter weights, traced again: the sampler gives sample k the same offset u in
-  // its quadrant as when it was traced (fill_node), the run its quadrant's size. A filter
-  // whose weights are all 1 needs none of this (a third of the tree's own time with box).
-  std::vector<float>& weights = w.weights;
-  weights.resize(size_t(n));
-  Sampler& sampler = *w.sampler;
-  const float grid = float(1 << s_.max_depth);
-  const bool unit = film_.filter().unit_weights();
-  if (unit) std::fill(weights.begin(), weights.end(), 1.0f);
-  size_t run = 0;
-  for (int k = 0; k < n && !unit; ++k) {
-    while (run + 1 < tree.runs.size() && tree.runs[run + 1].first <= k) ++run;
-    const int half = node_size(tree.runs[run].level) / 2;
-    const TreeSample& t = tree.samples[size_t(k)];
-    const int qx = t.cell_x - t.cell_x % half, qy = t.cell_y - t.cell_y % half;
-    sampler.start_pixel_sample(pixel, k);
-    Point2 u = sampler.get_pixel_2d();
-    Point2 p(qx + u.x * half, qy + u.y * half);
-    weights[size_t(k)] = film_.filter().sample(Point2(p.x / grid, p.y / grid)).weight;
-  }
   // Eq. 4.24 over the filter's sample domain: a leaf is the mean of its (equal-measure strata)
   // samples; a node the mean of its children, so the pixel is the measure-weighted sum of its
-  // leaves, of the filter-weighted colours over that of the weights (the film's own ratio;
-  // with the box filter every weight is 1 and this is the thesis' pixel mean).
-  w.groups.group(tree);
+  // leaves, of the weighted colours over that of the weights (the film's own ratio; with the
+  // box filter every weight is 1 and this is the thesis' pixel mean). A sample weighs the sign
+  // of its film-filter weight only: its film position was drawn from the filter's tabulated
+  // |f| (filters/filter_sampler.h), so the pixel is filtered by that table with f's signs, a
+  // step function of 32 steps per unit of radius whose mass on either side of an edge is the
+  // Gaussian's within 1e-4, instead of tracing every weight again at the end (4% of the
+  // render) or keeping it (4 bytes a sample more).
+  w.groups.group(tree, s_.max_depth);
   RGB sum(0);
   double weight_sum = 0;
   for (int l = 0; l < int(tree.leaves.size()); ++l) {
@@ -664,14 +651,15 @@ void AdaptiveRenderer::finish_tree(Worker& w, int i, const PixelTree& tree) {
     for (const int* k = w.groups.begin(l); k != w.groups.end(l); ++k) {
       const RGB c = tree.samples[size_t(*k)].color();
       const RGB film = is_valid_radiance(c) ? c : RGB(0);
-      sum += film_.clamp_sample(film) * (weights[size_t(*k)] * measure);
-      weight_sum += double(weights[size_t(*k)]) * measure;
+      const float weight = tree.samples[size_t(*k)].weight();
+      sum += film_.clamp_sample(film) * (weight * measure);
+      weight_sum += double(weight) * measure;
     }
   }
   const RGB value = weight_sum != 0 ? sum / float(weight_sum) : RGB(0);
   film_.set_pixel(pixel, value, n);
   spp_[size_t(i)] = n;
-  if (maps_) write_maps(pixel, tree.all, n, evaluate(w, tree.all, 1));
+  if (tree.all) write_maps(pixel, *tree.all, n, evaluate(w, *tree.all, 1));
 }
 
 void AdaptiveRenderer::run_tree() {
@@ -683,29 +671,24 @@ void AdaptiveRenderer::run_tree() {
   });
 }
 
-void AdaptiveRenderer::split_tile(Worker& w, const Tile& t, int share,
+void AdaptiveRenderer::split_tile(Worker& w, std::span<const SplitCandidate> seeds,
                                   std::vector<PixelTree>& trees) {
-  // A heap of the tile's leaves above the deepest level, the highest on top.
+  // A heap of the candidates, the highest on top. The tile's other leaves need not be in it:
+  // each split takes the highest, so a leaf below the tile's first seeds.size() never comes up
+  // in seeds.size() splits, whatever the children.
   std::vector<SplitCandidate>& heap = w.splits;
-  heap.clear();
+  heap.assign(seeds.begin(), seeds.end());
   auto lower = [](const SplitCandidate& a, const SplitCandidate& b) { return higher(b, a); };
-  auto add = [&](int i, size_t l) {
-    const TreeLeaf& leaf = trees[size_t(i)].leaves[l];
-    if (leaf.level >= s_.max_depth) return false;
-    heap.push_back({leaf.value, i, int(l)});
-    return true;
-  };
   auto push = [&](int i, size_t l) {
-    if (add(i, l)) std::push_heap(heap.begin(), heap.end(), lower);
+    const TreeLeaf& leaf = trees[size_t(i)].leaves[l];
+    if (leaf.level >= s_.max_depth) return;
+    heap.push_back({leaf.value, i, int(l)});
+    std::push_heap(heap.begin(), heap.end(), lower);
   };
-  // Built at once (linear, against a push per leaf): the order is total, so the leaves come
-  // off in the same order whatever the heap's layout.
-  for (int y = t.y0; y < t.y1; ++y)
-    for (int x = t.x0; x < t.x1; ++x)
-      for (size_t l = 0; l < trees[size_t(y * width_ + x)].leaves.size(); ++l)
-        add(y * width_ + x, l);
+  // Built at once: the order is total, so the leaves come off in the same order whatever the
+  // heap's layout.
   std::make_heap(heap.begin(), heap.end(), lower);
-  for (; share > 0 && !heap.empty(); --share) {
+  for (size_t share = seeds.size(); share > 0; --share) {
     std::pop_heap(heap.begin(), heap.end(), lower);
     const SplitCandidate split = heap.back();
     heap.pop_back();
@@ -729,8 +712,8 @@ void AdaptiveRenderer::run_tree_budget() {
   const long long splits = std::max(
       0LL, std::llround(double(budget() - (long long)pixel_count_ * s_.node_samples) /
                         double(split_cost)));
-  const std::vector<Tile> all_tiles = tiles();
-  std::vector<SplitCandidate> candidates;
+  const size_t tiles_count = tiles().size();
+  std::vector<SplitCandidate> candidates, by_tile;
   long long done = 0;
   for (int phase = 1; phase <= kPhases; ++phase) {
     // The phase's splits go to the highest-valued leaves of the image at its start (the
@@ -745,11 +728,18 @@ void AdaptiveRenderer::run_tree_budget() {
     const size_t k = size_t(std::min<long long>(splits * phase / kPhases - done,
                                                 (long long)candidates.size()));
     std::nth_element(candidates.begin(), candidates.begin() + long(k), candidates.end(), higher);
-    std::vector<int> shares(all_tiles.size(), 0);
+    // The phase's candidates by tile (a counting sort): a tile's are its highest leaves.
+    std::vector<int> shares(tiles_count, 0);
     for (size_t c = 0; c < k; ++c) ++shares[size_t(tile_of(candidates[c].pixel))];
+    std::vector<size_t> first(tiles_count + 1, 0);
+    for (size_t t = 0; t < tiles_count; ++t) first[t + 1] = first[t] + size_t(shares[t]);
+    by_tile.resize(k);
+    std::vector<size_t> next(first.begin(), first.end() - 1);
+    for (size_t c = 0; c < k; ++c)
+      by_tile[next[size_t(tile_of(candidates[c].pixel))]++] = candidates[c];
     done += (long long)k;
     parallel_tiles(shares, [&](Worker& w, int t, int share) {
-      split_tile(w, all_tiles[size_t(t)], share, trees);
+      split_tile(w, std::span(by_tile).subspan(first[size_t(t)], size_t(share)), trees);
     });
   }
   parallel(all, [&](Worker& w, int i) {
