@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "complexity/cells.h"
+#include "complexity/patch_crossings.h"
 #include "core/progress.h"
 #include "core/rng.h"
 #include "core/sampling.h"
@@ -51,7 +52,7 @@ struct LineWalk {
 class LineCaster {
  public:
   LineCaster(const PatchScene& scene, const ElementTree& cells, const Bounds3& bounds)
-      : scene_(scene), cells_(cells) {
+      : crossings_(scene.patches()), cells_(cells) {
     centre_ = (bounds.min + bounds.max) * 0.5f;
     // A little larger than the box's circumsphere, so that no surface touches the sphere.
     radius_ = std::max(1e-6f, 0.5f * length(bounds.max - bounds.min)) * 1.01f;
@@ -71,7 +72,7 @@ class LineCaster {
     for (uint64_t k = 0; k < lines; ++k) {
       // One traversal finds every crossing: a closest-hit query restarted after each hit
       // walked Embree's tree from the root again for every segment.
-      scene_.crossings(random_chord(rng), &crossings);
+      crossings_.crossings(random_chord(rng), &crossings);
       follow(crossings, &segments, &result);
     }
     std::stable_sort(segments.begin(), segments.end(),
@@ -130,7 +131,7 @@ class LineCaster {
     walk.next_t = c.t + step_;
   }
 
-  const PatchScene& scene_;
+  PatchCrossings crossings_;
   const ElementTree& cells_;
   Point3 centre_;
   float radius_ = 1, step_ = 0;

@@ -425,8 +425,7 @@ void PatchScene::build_geometry() {
   }
   geometry_ = std::make_unique<EmbreeScene>(std::move(world),
                                             std::map<std::string, std::vector<Primitive>>{},
-                                            std::vector<InstancePlacement>{},
-                                            /*every_hit_queries=*/true);
+                                            std::vector<InstancePlacement>{});
 }
 
 std::optional<PatchHit> PatchScene::intersect(const Ray& ray) const {
@@ -447,23 +446,6 @@ void PatchScene::intersect_packet(std::span<const PacketRay> rays,
     int patch = side_reached(triangle_sides_[found[i].geometry][found[i].primitive], rays[i].d);
     hits[i] = PatchHit{patch, rays[i].o + rays[i].d * found[i].t, found[i].t};
   }
-}
-
-void PatchScene::crossings(const PacketRay& ray, std::vector<Crossing>* crossings) const {
-  thread_local std::vector<PacketHit> found;  // kept between calls: one allocation a thread
-  found.clear();
-  geometry_->intersect_every(ray, &found);
-  crossings->clear();
-  for (const PacketHit& h : found) {
-    const TriangleSides& sides = triangle_sides_[h.geometry][h.primitive];
-    float cosine = dot(ray.d, sides.normal);
-    Crossing c{h.t, ray.o + ray.d * h.t, sides.front, sides.back, std::abs(cosine)};
-    if (cosine > 0) std::swap(c.arrival, c.leaving);
-    if (c.arrival >= 0) crossings->push_back(c);  // (one-sided backs are filtered out before)
-  }
-  std::sort(crossings->begin(), crossings->end(), [](const Crossing& a, const Crossing& b) {
-    return a.t != b.t ? a.t < b.t : a.arrival < b.arrival;
-  });
 }
 
 bool PatchScene::occluded(const Point3& a, const Normal3& na, const Point3& b,

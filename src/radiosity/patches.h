@@ -73,16 +73,6 @@ struct PatchHit {
   float t = 0;
 };
 
-// A polygon a line crosses: the patch side facing where the line comes from (`arrival`), the
-// side it leaves from (its twin, -1 for a one-sided polygon), and |cos| between the line and
-// the polygon's normal.
-struct Crossing {
-  float t = 0;
-  Point3 p;
-  int arrival = -1, leaving = -1;
-  float cosine = 0;
-};
-
 class PatchScene {
  public:
   // Meshes every primitive of `scene`. Warns once per material that is not purely diffuse
@@ -107,9 +97,6 @@ class PatchScene {
   // The same for up to EmbreeScene::kPacketSize rays traced together, each from its tnear:
   // hits[i].patch is -1 where ray i meets nothing.
   void intersect_packet(std::span<const PacketRay> rays, std::span<PatchHit> hits) const;
-  // Every polygon the ray crosses with t in [tnear, tfar], replacing `crossings`, ordered by t
-  // and then arrival side.
-  void crossings(const PacketRay& ray, std::vector<Crossing>* crossings) const;
   // Whether the open segment from a to b is blocked, both points lying on patches.
   bool occluded(const Point3& a, const Normal3& na, const Point3& b, const Normal3& nb) const;
   // Whether anything blocks the ray before its tmax.
@@ -130,8 +117,7 @@ class PatchScene {
   int current_group_ = 0;  // of the primitive being meshed
   bool all_two_sided_ = false;
   // Per Embree triangle of the two meshes (two-sided, one-sided): the polygon's normal, its
-  // front patch and that patch's twin, side by side (global lines read them at every
-  // crossing, where the ~100-byte patches would cost a cache miss each).
+  // front patch and that patch's twin.
   struct TriangleSides {
     Normal3 normal;
     int front = -1, back = -1;

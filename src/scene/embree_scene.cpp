@@ -193,10 +193,8 @@ struct EmbreeScene::Impl {
   RTCScene new_scene() {
     RTCScene scene = rtcNewScene(device);
     rtcSetSceneBuildQuality(scene, RTC_BUILD_QUALITY_MEDIUM);
-    if (every_hit_queries) rtcSetSceneFlags(scene, RTC_SCENE_FLAG_CONTEXT_FILTER_FUNCTION);
     return scene;
   }
-  bool every_hit_queries = false;
 
   // The filters of natively intersected geometry (triangles, curves).
   static void set_filters(RTCGeometry g, const Primitive& primitive) {
@@ -261,9 +259,6 @@ struct EmbreeScene::Impl {
                                  curves->first_vertex.data(), 0, sizeof(unsigned), count);
       set_filters(g, primitive);
     } else {
-      // Analytic shapes report one closest hit from their own callback, past any filter.
-      if (every_hit_queries)
-        throw std::invalid_argument("every-hit queries need meshes and curves, not analytic shapes");
       g = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_USER);
       rtcSetGeometryUserPrimitiveCount(g, unsigned(count));
       rtcSetGeometryBoundsFunction(g, user_bounds, nullptr);
@@ -304,10 +299,9 @@ struct EmbreeScene::Impl {
 
 EmbreeScene::EmbreeScene(std::vector<Primitive> world,
                          std::map<std::string, std::vector<Primitive>> instances,
-                         std::vector<InstancePlacement> placements, bool every_hit_queries)
+                         std::vector<InstancePlacement> placements)
     : impl_(std::make_unique<Impl>()) {
   Impl& s = *impl_;
-  s.every_hit_queries = every_hit_queries;
   s.device = rtcNewDevice(nullptr);
   if (!s.device)
     throw std::runtime_error(fmt::format("cannot create the Embree device (error {})",
@@ -422,41 +416,6 @@ void EmbreeScene::intersect_packet(std::span<const PacketRay> rays,
     h.geometry = int(instanced ? r.hit.instID[0] : r.hit.geomID);
     h.primitive = int(r.hit.primID);
   }
-}
-
-namespace {
-
-// The context of intersect_every(): Embree hands the filter the context it was given.
-struct EveryHitContext {
-  RTCIntersectContext context;  // first, so that the filter's pointer is this struct's
-  std::vector<PacketHit>* hits;
-};
-
-void record_and_reject(const RTCFilterFunctionNArguments* args) {
-  auto* every = reinterpret_cast<const EveryHitContext*>(args->context);
-  for (unsigned i = 0; i < args->N; ++i) {
-    if (args->valid[i] == 0) continue;
-    unsigned instance = RTCHitN_instID(args->hit, args->N, i, 0);
-    every->hits->push_back(
-        PacketHit{RTCRayN_tfar(args->ray, args->N, i),
-                  int(instance != RTC_INVALID_GEOMETRY_ID ? instance
-                                                          : RTCHitN_geomID(args->hit, args->N, i)),
-                  int(RTCHitN_primID(args->hit, args->N, i))});
-    args->valid[i] = 0;
-  }
-}
-
-}  // namespace
-
-void EmbreeScene::intersect_every(const PacketRay& ray, std::vector<PacketHit>* hits) const {
-  if (!impl_->every_hit_queries)
-    throw std::logic_error("intersect_every() on a scene built without every_hit_queries");
-  EveryHitContext every;
-  rtcInitIntersectContext(&every.context);
-  every.context.filter = record_and_reject;
-  every.hits = hits;
-  RTCRayHit r = ray_hit(ray.o, ray.d, ray.tnear, ray.tfar, 0, 0);
-  rtcIntersect1(impl_->world, &every.context, &r);
 }
 
 Bounds3 EmbreeScene::bounds() const { return impl_->bounds; }

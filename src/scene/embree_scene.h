@@ -1,6 +1,6 @@
 // The ray-query back end: every ray query of the renderer goes through Embree here.
-// This is the only header that knows the accelerator exists; <embree3/rtcore.h> is included
-// only by embree_scene.cpp.
+// This header and polygon_crossings.h (every crossing of global lines) are the only ones that
+// know the accelerator exists; <embree3/rtcore.h> is included only by their sources.
 #pragma once
 
 #include <map>
@@ -69,11 +69,9 @@ class EmbreeScene {
  public:
   // `instances` maps ObjectBegin names to their primitives (in instance space); `placements`
   // are the ObjectInstance uses. Throws std::runtime_error on an Embree error.
-  // `every_hit_queries` enables intersect_every() (an Embree scene flag other queries need not
-  // pay for), for scenes of meshes and curves only (std::invalid_argument otherwise).
   EmbreeScene(std::vector<Primitive> world,
               std::map<std::string, std::vector<Primitive>> instances,
-              std::vector<InstancePlacement> placements, bool every_hit_queries = false);
+              std::vector<InstancePlacement> placements);
   ~EmbreeScene();
   EmbreeScene(const EmbreeScene&) = delete;
   EmbreeScene& operator=(const EmbreeScene&) = delete;
@@ -86,12 +84,6 @@ class EmbreeScene {
   // independent queries that need only which primitive each ray meets (global lines).
   static constexpr int kPacketSize = 16;
   void intersect_packet(std::span<const PacketRay> rays, std::span<PacketHit> hits) const;
-  // Every hit with t in [tnear, tfar] along one ray, appended to `hits` in no particular
-  // order, from one traversal: a filter records each hit and rejects it, so that Embree
-  // goes on. Global lines need every crossing, and restarting a closest-hit query after each
-  // one walked the tree from its root again. Surfaces that filter their own hits (one-sided
-  // backs, cut-outs) are skipped as by intersect(). Needs `every_hit_queries`.
-  void intersect_every(const PacketRay& ray, std::vector<PacketHit>* hits) const;
   Bounds3 bounds() const;
   // Every primitive of the scene, world primitives first, then each instance placement's.
   std::vector<PlacedPrimitive> placed_primitives() const;

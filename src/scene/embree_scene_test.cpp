@@ -67,37 +67,6 @@ TEST(EmbreeScene, PacketQueriesAgreeWithSingleRays) {
   EXPECT_EQ(hits[3].geometry, -1);
 }
 
-// One every-hit query finds each of a stack of triangles (a two-triangle quad counts its shared
-// edge's crossing once or twice, never zero times), skips one-sided backs, and needs the
-// scene to be built for it.
-TEST(EmbreeScene, EveryHitQueryFindsEveryCrossing) {
-  std::vector<Primitive> world;
-  for (int k = 0; k < 4; ++k) world.push_back({triangle(Transform::translate({0, 0, float(k)})), kMaterial, {}});
-  world[2].one_sided = true;  // its normal is +z: the ray below reaches its back
-  EmbreeScene scene(std::move(world), {}, {}, /*every_hit_queries=*/true);
-  std::vector<PacketHit> hits;
-  scene.intersect_every({{0.25f, 0.25f, -1}, {0, 0, 1}, 0, kInfinity}, &hits);
-  std::sort(hits.begin(), hits.end(), [](const PacketHit& a, const PacketHit& b) { return a.t < b.t; });
-  ASSERT_EQ(hits.size(), 3u);
-  const int geometries[] = {0, 1, 3};
-  for (int k = 0; k < 3; ++k) {
-    EXPECT_EQ(hits[k].geometry, geometries[k]);
-    EXPECT_NEAR(hits[k].t, 1 + geometries[k], 1e-5);
-  }
-  hits.clear();
-  scene.intersect_every({{0.25f, 0.25f, -1}, {0, 0, 1}, 1.5f, 3.5f}, &hits);  // [tnear, tfar]
-  ASSERT_EQ(hits.size(), 1u);
-  EXPECT_EQ(hits[0].geometry, 1);  // z = 1; z = 2 is a one-sided back, z = 3 beyond tfar
-  hits.clear();
-  scene.intersect_every({{0.25f, 0.25f, 5}, {0, 0, -1}, 0, kInfinity}, &hits);  // fronts all
-  EXPECT_EQ(hits.size(), 4u);
-
-  EmbreeScene closest({{triangle(), kMaterial, {}}}, {}, {});
-  EXPECT_THROW(closest.intersect_every({{0.25f, 0.25f, -1}, {0, 0, 1}, 0, kInfinity}, &hits),
-               std::logic_error);
-  EXPECT_THROW(EmbreeScene({{sphere(), kMaterial, {}}}, {}, {}, true), std::invalid_argument);
-}
-
 TEST(EmbreeScene, HitsTrianglesAndAnalyticShapes) {
   std::vector<Primitive> world = {{triangle(), kMaterial, {}}, {sphere(), nullptr, {kLight}}};
   EmbreeScene scene(std::move(world), {}, {});
