@@ -1,13 +1,13 @@
 #include "complexity/global_lines.h"
 
 #include <tbb/parallel_for.h>
-#include <tbb/parallel_invoke.h>
 
 #include <algorithm>
 #include <cmath>
 
 #include "complexity/cells.h"
 #include "complexity/patch_crossings.h"
+#include "complexity/segment_pairs.h"
 #include "core/progress.h"
 #include "core/rng.h"
 #include "core/sampling.h"
@@ -19,25 +19,11 @@ namespace {
 // Lines per chunk: each chunk draws from its own generator, seeded by (seed, chunk index).
 constexpr uint64_t kChunkLines = 4096;
 
-struct Segment {
-  uint64_t key;  // (i << 32) | j with i <= j
-  double log2_kernel;
-};
-
 struct ChunkResult {
-  std::vector<CellPair> pairs;  // sorted by (i, j)
-  std::vector<int> escapes;     // one cell per escaping line end
-  uint64_t lines_hit = 0, segments = 0, grazing = 0;
+  std::vector<Segment> segments;  // in the order of the chunk's lines
+  std::vector<int> escapes;       // one cell per escaping line end
+  uint64_t lines_hit = 0, grazing = 0;
 };
-
-// Adds n segments of log2-kernel sum `sum` between cells i <= j to `pairs`, whose last
-// entry is merged with when it is the same pair (input sorted by pair).
-void add_sorted(std::vector<CellPair>& pairs, int i, int j, uint64_t n, double sum) {
-  if (pairs.empty() || pairs.back().i != i || pairs.back().j != j)
-    pairs.push_back(CellPair{i, j, 0, 0});
-  pairs.back().segments += n;
-  pairs.back().sum_log2_kernel += sum;
-}
 
 // Where a line is along its way through the scene.
 struct LineWalk {
@@ -65,20 +51,14 @@ class LineCaster {
   ChunkResult run(uint64_t seed, uint64_t chunk, uint64_t lines) const {
     PCG32 rng(hash_values({seed, chunk}), 0x2d5b0a6bd1f3c9e7ULL);
     ChunkResult result;
-    // Kept between chunks: a new buffer of this size a chunk was page faults each time.
-    thread_local std::vector<Segment> segments;
-    thread_local std::vector<Crossing> crossings;
-    segments.clear();
+    result.segments.reserve(lines + lines / 4);
+    thread_local std::vector<Crossing> crossings;  // kept between chunks
     for (uint64_t k = 0; k < lines; ++k) {
       // One traversal finds every crossing: a closest-hit query restarted after each hit
       // walked Embree's tree from the root again for every segment.
       crossings_.crossings(random_chord(rng), &crossings);
-      follow(crossings, &segments, &result);
+      follow(crossings, &result.segments, &result);
     }
-    std::stable_sort(segments.begin(), segments.end(),
-                     [](const Segment& a, const Segment& b) { return a.key < b.key; });
-    for (const Segment& s : segments)
-      add_sorted(result.pairs, int(s.key >> 32), int(s.key & 0xffffffffu), 1, s.log2_kernel);
     return result;
   }
 
@@ -121,8 +101,7 @@ class LineCaster {
       // Eq. 2.23: F(x <-> y) = cos(theta_x) cos(theta_y) / (pi r^2), V = 1 along a segment.
       double kernel = double(cx) * cy / (kPi * r * r);
       int i = std::min(walk.leaving_cell, arrival_cell), j = std::max(walk.leaving_cell, arrival_cell);
-      segments->push_back({(uint64_t(i) << 32) | uint64_t(j), std::log2(kernel)});
-      ++result->segments;
+      segments->push_back({i, j, std::log2(kernel)});
     }
     walk.hit_before = true;
     walk.leaving_cell = c.leaving >= 0 ? cell_at(cells_, c.leaving, c.p) : -1;
@@ -138,32 +117,6 @@ class LineCaster {
 };
 
 }  // namespace
-
-// The pairs of two sorted lists, equal pairs added (a's first).
-std::vector<CellPair> merge_pairs(const std::vector<CellPair>& a, const std::vector<CellPair>& b) {
-  std::vector<CellPair> merged;
-  merged.reserve(a.size() + b.size());
-  auto before = [](const CellPair& p, const CellPair& q) {
-    return p.i != q.i ? p.i < q.i : p.j < q.j;
-  };
-  size_t i = 0, j = 0;
-  while (i < a.size() || j < b.size()) {
-    const CellPair& next = j == b.size() || (i < a.size() && !before(b[j], a[i])) ? a[i++] : b[j++];
-    add_sorted(merged, next.i, next.j, next.segments, next.sum_log2_kernel);
-  }
-  return merged;
-}
-
-// The chunks' pairs merged in a fixed binary tree over the chunk range [lo, hi), its halves in
-// parallel: each pair's sum is added in the same order for any thread count.
-std::vector<CellPair> reduce_pairs(std::vector<ChunkResult>& results, size_t lo, size_t hi) {
-  if (hi - lo == 1) return std::move(results[lo].pairs);
-  size_t mid = lo + (hi - lo) / 2;
-  std::vector<CellPair> left, right;
-  tbb::parallel_invoke([&] { left = reduce_pairs(results, lo, mid); },
-                       [&] { right = reduce_pairs(results, mid, hi); });
-  return merge_pairs(left, right);
-}
 
 GlobalLineCounts cast_global_lines(const PatchScene& scene, const ElementTree& cells,
                                    const GlobalLineOptions& options, ProgressReporter* progress) {
@@ -181,13 +134,15 @@ GlobalLineCounts cast_global_lines(const PatchScene& scene, const ElementTree& c
   counts.bounding_radius = caster.radius();
   counts.segment_ends.assign(cells.size(), 0);
   counts.escapes.assign(cells.size(), 0);
-  for (const ChunkResult& r : results) {
+  std::vector<std::span<Segment>> chunk_segments;
+  for (ChunkResult& r : results) {
+    chunk_segments.push_back(r.segments);
     counts.lines_hit += r.lines_hit;
-    counts.segments += r.segments;
+    counts.segments += r.segments.size();
     counts.grazing += r.grazing;
     for (int cell : r.escapes) ++counts.escapes[cell];
   }
-  if (!results.empty()) counts.pairs = reduce_pairs(results, 0, results.size());
+  counts.pairs = segment_pairs(chunk_segments, cells.size());
   for (const CellPair& p : counts.pairs) {
     counts.segment_ends[p.i] += p.segments;
     counts.segment_ends[p.j] += p.segments;
