@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 namespace entropic {
 
@@ -10,9 +11,14 @@ PatchCrossings::PatchCrossings(const std::vector<Patch>& patches) {
   for (int i = 0; i < int(patches.size()); ++i) {
     const Patch& p = patches[i];
     if (p.twin >= 0 && p.twin < i) continue;  // a back twin: its front stands for the polygon
+    if (p.twin >= 0 && p.twin != i + 1)
+      throw std::invalid_argument("a patch's back twin must follow it");
     polygons.push_back({p.corners, p.corner_count});
-    sides_.push_back({p.normal, i, p.twin});
+    front_.push_back(p.twin >= 0 ? i : ~i);
   }
+  bool two_sided = true;
+  for (size_t k = 0; k < front_.size() && two_sided; ++k) two_sided = front_[k] == int(2 * k);
+  if (two_sided) front_.clear();
   polygons_ = std::make_unique<PolygonCrossings>(polygons);
 }
 
@@ -22,9 +28,10 @@ void PatchCrossings::crossings(const PacketRay& ray, std::vector<Crossing>* cros
   polygons_->intersect_every(ray, &found);
   crossings->clear();
   for (const PolygonHit& h : found) {
-    const Sides& sides = sides_[h.polygon];
-    float cosine = dot(ray.d, sides.normal);
-    Crossing c{h.t, ray.o + ray.d * h.t, sides.front, sides.back, std::abs(cosine)};
+    auto [front, back] = sides(h.polygon);
+    // The patches' corners wind counter-clockwise around their normals, as Embree's do.
+    float cosine = dot(ray.d, h.normal) / length(h.normal);
+    Crossing c{h.t, ray.o + ray.d * h.t, front, back, std::abs(cosine)};
     if (cosine > 0) std::swap(c.arrival, c.leaving);
     if (c.arrival >= 0) crossings->push_back(c);  // not the back of a one-sided polygon
   }

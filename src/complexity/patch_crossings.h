@@ -1,6 +1,7 @@
 // The patch sides a global line passes through (thesis §2.6.1), in order along it.
 #pragma once
 
+#include <utility>
 #include <vector>
 
 #include "radiosity/patches.h"
@@ -21,6 +22,7 @@ struct Crossing {
 class PatchCrossings {
  public:
   // An Embree scene of the patches' polygons (each front patch with its twin, if any, once).
+  // A front's twin must follow it, as PatchScene lays them out (std::invalid_argument).
   explicit PatchCrossings(const std::vector<Patch>& patches);
 
   // Every polygon the ray crosses with t in [tnear, tfar], replacing `crossings`, ordered by t
@@ -28,13 +30,17 @@ class PatchCrossings {
   void crossings(const PacketRay& ray, std::vector<Crossing>* crossings) const;
 
  private:
-  // Per polygon: its normal, its front patch and that patch's twin, side by side (read at
-  // every crossing, where the ~100-byte patches would cost a cache miss each).
-  struct Sides {
-    Normal3 normal;
-    int front = -1, back = -1;
-  };
-  std::vector<Sides> sides_;
+  // Per polygon: its front patch f if it has a back (the patch f + 1), else ~f. Left empty
+  // when every polygon has a back (scene complexity's all-two-sided patches): polygon k's
+  // front is then patch 2k. The normal comes with Embree's hit: a table read at every
+  // crossing (even of 4 bytes a polygon) was a cache miss at most of them.
+  std::vector<int> front_;
+  // The polygon's front patch and its back (-1 if none).
+  std::pair<int, int> sides(int polygon) const {
+    if (front_.empty()) return {2 * polygon, 2 * polygon + 1};
+    int f = front_[size_t(polygon)];
+    return f >= 0 ? std::pair{f, f + 1} : std::pair{~f, -1};
+  }
   std::unique_ptr<PolygonCrossings> polygons_;
 };
 

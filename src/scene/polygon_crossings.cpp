@@ -20,8 +20,11 @@ void record_and_reject(const RTCFilterFunctionNArguments* args) {
   auto* collect = reinterpret_cast<const CollectContext*>(args->context);
   for (unsigned i = 0; i < args->N; ++i) {
     if (args->valid[i] == 0) continue;
+    // Embree's Ng faces the side the corners wind counter-clockwise around (a test checks).
+    Vec3 ng(RTCHitN_Ng_x(args->hit, args->N, i), RTCHitN_Ng_y(args->hit, args->N, i),
+            RTCHitN_Ng_z(args->hit, args->N, i));
     collect->hits->push_back(PolygonHit{RTCRayN_tfar(args->ray, args->N, i),
-                                        int(RTCHitN_primID(args->hit, args->N, i))});
+                                        int(RTCHitN_primID(args->hit, args->N, i)), ng});
     args->valid[i] = 0;
   }
 }

@@ -11,10 +11,13 @@
 
 namespace entropic {
 
-// A polygon a ray crosses: its index in the constructor's list and the distance along the ray.
+// A polygon a ray crosses: its index in the constructor's list, the distance along the ray
+// and the normal of the polygon's plane, not normalised, on the side its corners wind
+// counter-clockwise around (as Embree computed it for the hit).
 struct PolygonHit {
   float t = 0;
   int polygon = -1;
+  Vec3 normal;
 };
 
 // A scene of its own rather than EmbreeScene's triangle meshes: the polygons go to Embree as

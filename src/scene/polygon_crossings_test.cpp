@@ -60,7 +60,7 @@ TEST(PolygonCrossings, FindsEveryLayerInTheRightPolygon) {
       near_edge = near_edge || px < 0 || py < 0 || px > 4 || py > 4 || fx < 1e-3f ||
                   fx > 1 - 1e-3f || fy < 1e-3f || fy > 1 - 1e-3f ||
                   (z % 2 == 1 && std::abs(fx - fy) < 1e-3f);
-      expected.push_back({t, polygon_at(px, py, z)});
+      expected.push_back({t, polygon_at(px, py, z), {}});
     }
     if (near_edge) continue;
     ++checked;
@@ -103,6 +103,32 @@ TEST(PolygonCrossings, BothSidesAndDiagonals) {
   PolygonCrossings empty({});
   empty.intersect_every({{0, 0, -1}, {0, 0, 1}, 0, kInfinity}, &hits);
   EXPECT_TRUE(hits.empty());
+}
+
+// The normal is the plane's, facing where the corners wind counter-clockwise: +z for the
+// layers, -x for a triangle in x = 5 wound the other way round, from either side.
+TEST(PolygonCrossings, NormalFacesTheCounterClockwiseSide) {
+  std::vector<PolygonCrossings::Polygon> polygons = layers();
+  polygons.push_back({{Point3(5, 0, 0), Point3(5, 0, 1), Point3(5, 1, 0), Point3(5, 1, 0)}, 3});
+  PolygonCrossings scene(polygons);
+  std::vector<PolygonHit> hits;
+  for (float dz : {1.0f, -1.0f}) {
+    hits.clear();
+    scene.intersect_every({{2.25f, 1.6f, dz > 0 ? -1.0f : 5.0f}, {0, 0, dz}, 0, kInfinity}, &hits);
+    ASSERT_EQ(hits.size(), 4u);
+    for (const PolygonHit& h : hits) {
+      Vec3 n = normalize(h.normal);
+      EXPECT_NEAR(n.z, 1, 1e-6);
+      EXPECT_NEAR(std::abs(n.x) + std::abs(n.y), 0, 1e-6);
+    }
+  }
+  for (float dx : {1.0f, -1.0f}) {
+    hits.clear();
+    scene.intersect_every({{dx > 0 ? 4.0f : 6.0f, 0.2f, 0.3f}, {dx, 0, 0}, 0, kInfinity}, &hits);
+    ASSERT_EQ(hits.size(), 1u);
+    EXPECT_EQ(hits[0].polygon, int(polygons.size()) - 1);
+    EXPECT_NEAR(normalize(hits[0].normal).x, -1, 1e-6);
+  }
 }
 
 }  // namespace
