@@ -108,6 +108,10 @@ std::vector<CellPair> segment_pairs(std::span<const std::span<Segment>> chunks, 
     // Kept between ranges: new buffers each time were page faults.
     thread_local std::vector<Keyed> gathered, scratch;
     gathered.clear();
+    size_t segments = 0;
+    for (size_t c = 0; c < chunks.size(); ++c) segments += starts[c][r + 1] - starts[c][r];
+    gathered.reserve(segments);
+    ranges[r].reserve(segments);  // at most one pair a segment: no copies as it grows
     for (size_t c = 0; c < chunks.size(); ++c)
       for (uint32_t k = starts[c][r]; k < starts[c][r + 1]; ++k)
         gathered.push_back({key(chunks[c][k]), uint32_t(c), chunks[c][k].log2_kernel});

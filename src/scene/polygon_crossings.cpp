@@ -48,7 +48,8 @@ PolygonCrossings::PolygonCrossings(std::span<const Polygon> polygons)
     throw std::runtime_error(fmt::format("cannot create the Embree device (error {})",
                                          int(rtcGetDeviceError(nullptr))));
   s.scene = rtcNewScene(s.device);
-  // Medium quality (Embree's default): high quality traced global lines slower.
+  // Embree's defaults, medium quality and no flags: on bench/complexity.sh's spheres high
+  // quality traced 3% slower and RTC_SCENE_FLAG_COMPACT 40% slower.
   rtcSetSceneBuildQuality(s.scene, RTC_BUILD_QUALITY_MEDIUM);
   if (!polygons.empty()) {
     RTCGeometry g = rtcNewGeometry(s.device, RTC_GEOMETRY_TYPE_QUAD);
