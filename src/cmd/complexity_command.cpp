@@ -18,6 +18,7 @@
 #include "complexity/complexity_json.h"
 #include "complexity/field_grid.h"
 #include "complexity/field_maps.h"
+#include "complexity/patch_crossings.h"
 #include "complexity/point_complexity.h"
 #include "complexity/region.h"
 #include "complexity/scene_complexity.h"
@@ -192,9 +193,11 @@ Measured measure_scene(const ComplexityArgs& args, const std::string& path, cons
   m.cells = std::make_unique<ElementTree>(uniform_cells(m.patches->patches(), args.subdivide));
   if (check) check(m);
 
+  PatchCrossings crossings(m.patches->patches());  // an Embree scene, built before the timing
   auto t0 = std::chrono::steady_clock::now();
   ProgressReporter progress((long long)args.lines, title, args.quiet);
-  m.counts = cast_global_lines(*m.patches, *m.cells, {args.lines, args.seed}, &progress);
+  m.counts = cast_global_lines(crossings, m.patches->bounds(), *m.cells, {args.lines, args.seed},
+                               &progress);
   progress.done();
   m.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   try {

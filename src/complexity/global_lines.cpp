@@ -37,8 +37,8 @@ struct LineWalk {
 
 class LineCaster {
  public:
-  LineCaster(const PatchScene& scene, const ElementTree& cells, const Bounds3& bounds)
-      : crossings_(scene.patches()), cells_(cells) {
+  LineCaster(const PatchCrossings& crossings, const ElementTree& cells, const Bounds3& bounds)
+      : crossings_(crossings), cells_(cells) {
     centre_ = (bounds.min + bounds.max) * 0.5f;
     // A little larger than the box's circumsphere, so that no surface touches the sphere.
     radius_ = std::max(1e-6f, 0.5f * length(bounds.max - bounds.min)) * 1.01f;
@@ -110,7 +110,7 @@ class LineCaster {
     walk.next_t = c.t + step_;
   }
 
-  PatchCrossings crossings_;
+  const PatchCrossings& crossings_;
   const ElementTree& cells_;
   Point3 centre_;
   float radius_ = 1, step_ = 0;
@@ -120,7 +120,14 @@ class LineCaster {
 
 GlobalLineCounts cast_global_lines(const PatchScene& scene, const ElementTree& cells,
                                    const GlobalLineOptions& options, ProgressReporter* progress) {
-  LineCaster caster(scene, cells, scene.bounds());
+  return cast_global_lines(PatchCrossings(scene.patches()), scene.bounds(), cells, options,
+                           progress);
+}
+
+GlobalLineCounts cast_global_lines(const PatchCrossings& crossings, const Bounds3& bounds,
+                                   const ElementTree& cells, const GlobalLineOptions& options,
+                                   ProgressReporter* progress) {
+  LineCaster caster(crossings, cells, bounds);
   uint64_t chunks = (options.lines + kChunkLines - 1) / kChunkLines;
   std::vector<ChunkResult> results(chunks);
   tbb::parallel_for(uint64_t(0), chunks, [&](uint64_t c) {

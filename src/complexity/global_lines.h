@@ -14,6 +14,7 @@
 
 namespace entropic {
 
+class PatchCrossings;
 class ProgressReporter;
 
 struct GlobalLineOptions {
@@ -51,6 +52,11 @@ inline constexpr float kMinCosine = 1e-6f;
 // per line when given.
 GlobalLineCounts cast_global_lines(const PatchScene& scene, const ElementTree& cells,
                                    const GlobalLineOptions& options,
+                                   ProgressReporter* progress = nullptr);
+// The same through the crossings of the scene's patches built beforehand, inside `bounds`
+// (PatchScene::bounds): `entropic complexity` times the casting alone.
+GlobalLineCounts cast_global_lines(const PatchCrossings& crossings, const Bounds3& bounds,
+                                   const ElementTree& cells, const GlobalLineOptions& options,
                                    ProgressReporter* progress = nullptr);
 
 }  // namespace entropic
