@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # Global-line throughput of `entropic complexity` (README "Scene complexity"): a closed room
-# with four spheres of DIVISIONS^2 quads each (default 112: 50,176 quads, as Embree traces them;
-# 100,352 triangles), LINES global lines (10^6) on THREADS threads (all), then how the time grows with
-# the lines (LINES/4, LINES/2, LINES) and with the cells (--subdivide 0..2 on the room alone
-# and --divisions DIVISIONS/4, /2, /1 with the spheres). Prints one JSON object per line: the
+# with four spheres of DIVISIONS^2 quads each (default 112: 50,176 quads, as Embree traces
+# them, or 100,352 triangles), LINES global lines (10^6) on THREADS threads (all), then how
+# the time grows with the lines (LINES/4, LINES/2, LINES) and with the cells (--subdivide 0..2
+# on the room alone and --divisions DIVISIONS/4, /2, /1 with the spheres). Prints one JSON object per line: the
 # case, cells, lines, segments, the least wall seconds of the line casting over REPEAT runs (3:
 # the machine may be shared), lines/s and segments/s.
 # Usage: bench/complexity.sh [path/to/entropic]   (default: build/entropic)
