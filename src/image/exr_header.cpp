@@ -29,12 +29,17 @@ bool read_u32(std::istream& in, uint32_t& value) {
   return true;
 }
 
-// Reads a NUL-terminated string of at most 255 characters (OpenEXR's long-name limit).
-bool read_name(std::istream& in, std::string& name) {
+// Reads a NUL-terminated string of at most 255 characters (OpenEXR's long-name limit): false
+// at the end of the file; a longer name is an error (OpenEXR's core library reports it and
+// reads on from a byte inside it, where a mutated file can make any size of the next bytes).
+bool read_name(std::istream& in, std::string& name, const std::string& path) {
   name.clear();
   for (char ch; in.get(ch);) {
     if (ch == '\0') return true;
-    if (name.size() == 255) return false;
+    if (name.size() == 255)
+      throw std::runtime_error(fmt::format(
+          "cannot read image '{}': its OpenEXR header has a name or type longer than 255 "
+          "characters", path));
     name += ch;
   }
   return false;
@@ -143,7 +148,7 @@ void check_exr_header(const std::string& path) {
   std::vector<std::string> missing(std::begin(kRequired), std::end(kRequired));
   for (bool first_attribute = true;;) {
     std::string name, type;
-    if (!read_name(in, name)) return;
+    if (!read_name(in, name, path)) return;
     if (name.empty()) {
       if (!first_attribute && !missing.empty())
         throw std::runtime_error(fmt::format(
@@ -168,7 +173,7 @@ void check_exr_header(const std::string& path) {
     first_attribute = false;
     missing.erase(std::remove(missing.begin(), missing.end(), name), missing.end());
     uint32_t size = 0;
-    if (!read_name(in, type) || !read_u32(in, size)) return;
+    if (!read_name(in, type, path) || !read_u32(in, size)) return;
     auto fail = [&](const std::string& why) {
       throw std::runtime_error(
           fmt::format("cannot read image '{}': its OpenEXR attribute '{}' {}", path, name, why));

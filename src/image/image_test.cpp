@@ -317,6 +317,12 @@ TEST_F(ImageFiles, ExrStandardAttributesOfTheWrongTypeOrEmptyAreErrors) {
             "cannot read image '" + path("bad.exr") +
                 "': its OpenEXR header implies 1000000 chunks, whose offsets alone need 8000000 "
                 "bytes, but only 63 follow the header");
+  // A type name of 300 characters (a fuzzing reproducer: OpenEXR's core library reported it,
+  // read on from inside it and allocated the 1.7 GB that the bytes it then took for a size said).
+  EXPECT_EQ(read_error(header_with("huge" + std::string(1, '\0') + std::string(300, 'x') + '\0' +
+                                   le32(1) + '\0')),
+            "cannot read image '" + path("bad.exr") +
+                "': its OpenEXR header has a name or type longer than 255 characters");
   // A header without a compression (a fuzzing reproducer: OpenEXR's core library then chunks
   // by no scanlines, and OpenImageIO's reader over it divided by zero, SIGFPE).
   EXPECT_EQ(read_error(header_with(channels + std::string("dataWindow\0box2i\0", 17) + le32(16) +
