@@ -94,7 +94,8 @@ CLI::App* add_diff_command(CLI::App& app, std::function<int()>& run) {
       "", "non-negative");
   CLI::Option* threshold =
       diff->add_option("--threshold", o->threshold,
-                       "exit with status 1 when PSNRp (dB) is lower (inf: identical images)")
+                       "exit with status 1 when PSNRp (dB) is lower (inf: the same 8-bit "
+                       "display values)")
           ->check(not_nan);
   diff->add_option("--clamp-sigma", o->clamp_sigma,
                    "heat map colour scale ends at mean + K sigma of the errors")
