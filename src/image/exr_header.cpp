@@ -7,6 +7,7 @@
 #include <fstream>
 #include <iterator>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 namespace entropic {
@@ -158,13 +159,16 @@ void check_exr_header(const std::string& path) {
       if (!multipart && layout.height > 0) {
         // The chunk offset table (8 bytes a chunk) follows the header: the chunks the windows
         // and tiles imply must fit in the file (OpenEXR allocates the table from them).
+        // (Up to 2^62 chunks, whose bytes may not fit in 64 bits.)
         const int64_t chunks = layout.chunks();
         const std::streamoff remaining = file_size - in.tellg();
-        if (8 * chunks > remaining)
+        if (chunks > remaining / 8)
           throw std::runtime_error(fmt::format(
               "cannot read image '{}': its OpenEXR header implies {} chunks, whose offsets alone "
               "need {} bytes, but only {} follow the header",
-              path, chunks, 8 * chunks, remaining));
+              path, chunks,
+              chunks > INT64_MAX / 8 ? std::string("more than 2^63") : std::to_string(8 * chunks),
+              remaining));
       }
       if (!multipart || first_attribute) return;
       first_attribute = true;

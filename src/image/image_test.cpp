@@ -317,6 +317,16 @@ TEST_F(ImageFiles, ExrStandardAttributesOfTheWrongTypeOrEmptyAreErrors) {
             "cannot read image '" + path("bad.exr") +
                 "': its OpenEXR header implies 1000000 chunks, whose offsets alone need 8000000 "
                 "bytes, but only 63 follow the header");
+  // Tiles of one pixel over the largest window: (2^31 - 1)^2 chunks, whose offsets' bytes do not
+  // fit in 64 bits (a fuzzing reproducer: a signed overflow, UndefinedBehaviorSanitizer).
+  const std::string widest = std::string("dataWindow\0box2i\0", 17) + le32(16) + le32(0) +
+                             le32(0) + le32(INT32_MAX - 1) + le32(INT32_MAX - 1);
+  EXPECT_EQ(read_error(header_with(channels + uncompressed + widest + tiles + le32(1) + le32(1) +
+                                       '\0',
+                                   0x202)),
+            "cannot read image '" + path("bad.exr") +
+                "': its OpenEXR header implies 4611686014132420609 chunks, whose offsets alone "
+                "need more than 2^63 bytes, but only 63 follow the header");
   // A type name of 300 characters (a fuzzing reproducer: OpenEXR's core library reported it,
   // read on from inside it and allocated the 1.7 GB that the bytes it then took for a size said).
   EXPECT_EQ(read_error(header_with("huge" + std::string(1, '\0') + std::string(300, 'x') + '\0' +
