@@ -199,6 +199,12 @@ std::unique_ptr<OIIO::ImageInput> open_image_input(const std::string& path) {
 
 namespace {
 
+// Whether the file's pixels are already `type` throughout, so that read_pixels needs no buffer
+// of them in the file's own formats.
+bool reads_as_is(const OIIO::ImageSpec& spec, OIIO::TypeDesc type) {
+  return spec.channelformats.empty() && spec.format == type;
+}
+
 // Reads every pixel as `type`, channels interleaved. OpenImageIO's read_image converts from the
 // file's formats through a buffer of about 64 MB whatever the image's size (its read_scanlines
 // chunks), which under AddressSanitizer is most of a small texture's cost; so the file's own
@@ -207,7 +213,7 @@ namespace {
 void read_pixels(OIIO::ImageInput& in, const std::string& path, OIIO::TypeDesc type, void* out) {
   const OIIO::ImageSpec& spec = in.spec();
   const int nch = spec.nchannels;
-  if (spec.channelformats.empty() && spec.format == type) {
+  if (reads_as_is(spec, type)) {
     if (!in.read_image(0, 0, 0, nch, type, out)) throw_io_error("read", path, in.geterror());
     return;
   }
@@ -253,9 +259,8 @@ Image read_image(const std::string& path, ImageFileDecoding* decoding) {
   // claim any size.
   const bool floating = spec.format.is_floating_point();
   const OIIO::TypeDesc type = floating ? OIIO::TypeDesc::FLOAT : OIIO::TypeDesc::UINT16;
-  const bool converted = !spec.channelformats.empty() || spec.format != type;
   double pixel_bytes = (floating ? 4.0 : 6.0) * spec.nchannels +
-                       (converted ? double(spec.pixel_bytes(/*native=*/true)) : 0.0);
+                       (reads_as_is(spec, type) ? 0.0 : double(spec.pixel_bytes(/*native=*/true)));
   double bytes = pixel_bytes * double(spec.width) * double(spec.height);
   std::string tiling;
   if (spec.tile_width > 0 && spec.tile_height > 0) {

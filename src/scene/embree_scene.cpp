@@ -11,6 +11,7 @@
 #include <stdexcept>
 
 #include "core/rng.h"
+#include "scene/embree_device.h"
 
 namespace entropic {
 
@@ -302,10 +303,7 @@ EmbreeScene::EmbreeScene(std::vector<Primitive> world,
                          std::vector<InstancePlacement> placements)
     : impl_(std::make_unique<Impl>()) {
   Impl& s = *impl_;
-  s.device = rtcNewDevice(nullptr);
-  if (!s.device)
-    throw std::runtime_error(fmt::format("cannot create the Embree device (error {})",
-                                         int(rtcGetDeviceError(nullptr))));
+  s.device = new_embree_device();
   rtcSetDeviceErrorFunction(s.device, &Impl::record_error, &s);
 
   for (auto& [name, primitives] : instances) {

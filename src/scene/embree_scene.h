@@ -1,6 +1,7 @@
 // The ray-query back end: every ray query of the renderer goes through Embree here.
 // This header and polygon_crossings.h (every crossing of global lines) are the only ones that
-// know the accelerator exists; <embree3/rtcore.h> is included only by their sources.
+// know the accelerator exists; <embree3/rtcore.h> is included only by their sources (and by
+// embree_device.h, which only those sources include).
 #pragma once
 
 #include <map>

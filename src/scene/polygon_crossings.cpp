@@ -5,6 +5,8 @@
 
 #include <stdexcept>
 
+#include "scene/embree_device.h"
+
 namespace entropic {
 
 namespace {
@@ -43,10 +45,7 @@ struct PolygonCrossings::Impl {
 PolygonCrossings::PolygonCrossings(std::span<const Polygon> polygons)
     : impl_(std::make_unique<Impl>()) {
   Impl& s = *impl_;
-  s.device = rtcNewDevice(nullptr);
-  if (!s.device)
-    throw std::runtime_error(fmt::format("cannot create the Embree device (error {})",
-                                         int(rtcGetDeviceError(nullptr))));
+  s.device = new_embree_device();
   s.scene = rtcNewScene(s.device);
   // Embree's defaults, medium quality and no flags: on bench/complexity.sh's spheres high
   // quality traced 3% slower and RTC_SCENE_FLAG_COMPACT 40% slower.
